@@ -1,0 +1,50 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Momentum predictor of the volume-averaged (model A) equations:
+    d(eps U)/dt + div(eps U U) - div(eps nu grad U) = -eps grad(p) + eps G
+    + (particle source)/rho, p kinematic and without the hydrostatic part.
+
+\*---------------------------------------------------------------------------*/
+
+const volScalarField porosityNu("porosityNu", porosity*laminarTransport.nu());
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(porosity, U) + fvm::div(porosityPhi, U)
+  - fvm::Sp(fvc::ddt(porosity) + fvc::div(porosityPhi), U)
+  - fvm::laplacian(porosityNu, U)
+  - fvc::div(porosityNu*dev2(T(fvc::grad(U))))
+ ==
+  - fvm::Sp(particleDragCoeff/rho, U)
+  + fvOptions(porosity, U)
+);
+
+UEqn.relax();
+fvOptions.constrain(UEqn);
+
+volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+// Pressure diffusivity: the pressure gradient carries the fluid fraction
+surfaceScalarField Dp("Dp", fvc::interpolate(porosity*rAU));
+
+// Explicit forces as face fluxes: particle source and mean driving gradient
+surfaceScalarField phiForces
+(
+    "phiForces",
+    fvc::flux(rAU*particleForceExplicit/rho)
+  + Dp*((drivingPressureGradient/rho) & mesh.Sf())
+);
+
+if (pimple.momentumPredictor())
+{
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct((phiForces - Dp*fvc::snGrad(p)*mesh.magSf())/rAUf)
+    );
+    fvOptions.correct(U);
+}

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Fields of the fluid phase: pressure, interstitial velocity and flux,
+    the fluid fraction (porosity) and the particle momentum source in its
+    implicit and explicit parts.
+
+\*---------------------------------------------------------------------------*/
+
+Info<< "Reading transportProperties\n" << endl;
+
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh,
+        IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Interstitial fluid velocity (fluid volume average), as DPMFoam's Uc
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh,
+        IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+#include "createPhi.H"
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+singlePhaseTransportModel laminarTransport(U, phi);
+
+const dictionary& transportDict = laminarTransport;
+
+const dimensionedScalar rho
+(
+    "rho", dimDensity, transportDict.get<scalar>("rho")
+);
+if (rho.value() <= 0)
+{
+    FatalIOErrorInFunction(transportDict)
+        << "rho = " << rho.value() << " must be > 0 (fluid density, kg/m3)"
+        << exit(FatalIOError);
+}
+
+// Mean driving pressure gradient -grad(p_mean) [Pa/m] for periodic
+// (cyclic) channels; it acts on the fluid as porosity*G and, in the coupled
+// solver, on every particle as V_p*G (model A: see README)
+const dimensionedVector drivingPressureGradient
+(
+    "drivingPressureGradient",
+    dimPressure/dimLength,
+    transportDict.getOrDefault<vector>("drivingPressureGradient", Zero)
+);
+
+// Fluid fraction: read from 0/ when present, else uniform 1
+volScalarField porosity
+(
+    IOobject("porosity", runTime.timeName(), mesh,
+        IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("porosity", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+if (gMin(porosity.primitiveField()) <= 0 || gMax(porosity.primitiveField()) > 1)
+{
+    FatalErrorInFunction
+        << "field porosity in " << porosity.objectPath()
+        << " has values outside (0, 1]: min " << gMin(porosity.primitiveField())
+        << ", max " << gMax(porosity.primitiveField())
+        << exit(FatalError);
+}
+
+surfaceScalarField porosityf("porosityf", fvc::interpolate(porosity));
+surfaceScalarField porosityPhi("porosityPhi", porosityf*phi);
+
+// Particle momentum source on the fluid, per unit mixture volume:
+//   f = particleForceExplicit - particleDragCoeff*U
+// The implicit part enters the matrix, the explicit part the face fluxes
+// (as DPMFoam does), which avoids checkerboarding on coarse meshes.
+volScalarField particleDragCoeff
+(
+    IOobject("particleDragCoeff", runTime.timeName(), mesh,
+        IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar(dimDensity/dimTime, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+volVectorField particleForceExplicit
+(
+    IOobject("particleForceExplicit", runTime.timeName(), mesh,
+        IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedVector(dimForce/dimVolume, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);

@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Application
+    slurryDemFoam
+
+Group
+    grpLagrangianSolvers
+
+Description
+    Transient solver for the volume-averaged incompressible flow of water
+    through a packing or suspension of sand grains (PIMPLE), in the shape of
+    DPMFoam. The fluid fraction (porosity) and the particle momentum source
+    (implicit and explicit parts) couple it to the DEM.
+
+    The channel is driven either by fixed pressures at inlet and outlet, or,
+    with cyclic inlet/outlet patches, by drivingPressureGradient (Pa/m) in
+    constant/transportProperties.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Transient solver for the volume-averaged incompressible flow of a"
+        " liquid through sand particles (CFD-DEM, two-way coupled)."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "createFvOptions.H"
+    #include "initContinuityErrs.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        laminarTransport.correct();
+
+        porosityf = fvc::interpolate(porosity);
+        porosityPhi = porosityf*phi;
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
