@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// slurryFoam DEM library: the particle system the coupling drives.
+//
+// Typical use by the coupling, once per fluid step:
+//     for each particle i:  system.setFluidForce(i, K, uFluid, otherForce);
+//     system.advance(dtFluid, nSubsteps);          // may throw UnstableTimeStep
+//     for each particle i:  momentum source -= system.averageDragForce(i) ...
+//                           read positions(), velocities(), radii(), ids()
+// Indices i are valid until the next advance/add/remove (particles are
+// re-sorted in cell order for locality); ids() gives the stable identity.
+//
+// Integration: velocity Verlet (kick-drift-kick) for translation and
+// rotation, contact forces from the half-step velocities. Drag K (u_f - v)
+// is integrated exactly within each half kick (exponential relaxation of v
+// towards u_f + F/K), so it is stable for any dt/(m/K).
+//
+// Determinism: no threads, no unordered containers, no time-dependent
+// choices: the same calls give bitwise the same results.
+
+#pragma once
+
+#include "slurryDem/neighbours/NeighbourList.hpp"
+#include "slurryDem/particles/Particles.hpp"
+#include "slurryDem/system/ForceKernel.hpp"
+#include "slurryDem/system/SystemConfig.hpp"
+#include "slurryDem/system/SystemState.hpp"
+#include "slurryDem/system/TimeStepGuard.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace slurry::dem {
+
+// Thrown by checkFinite(): names the first particle with a NaN/inf state.
+class NonFiniteState : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ContactCounts
+{
+    std::size_t particleParticle = 0;  // overlapping pairs
+    std::size_t particleWall = 0;      // overlapping particle-wall pairs
+};
+
+template<int Dim>
+class System
+{
+public:
+    using Vector = Vec<Dim>;
+
+    explicit System(const SystemConfig<Dim>& config);
+    ~System();
+    System(System&&) noexcept;
+    System& operator=(System&&) noexcept;
+
+    const SystemConfig<Dim>& config() const { return config_; }
+
+    // ---- particles ---------------------------------------------------------
+    // Adds a sphere (also in 2D: centre in the plane); returns its index.
+    // apparentRadius >= radius is the lubrication reach (use radius if none).
+    Index addParticle(ParticleId id, const Vector& position, const Vector& velocity,
+                      double radius, double apparentRadius, double density);
+
+    // Removes the particles at these indices (any order, duplicates
+    // ignored); returns how many were removed. Contact history of the
+    // others is kept.
+    std::size_t removeParticles(const std::vector<std::size_t>& indices);
+    // The same by id; ids not present are ignored.
+    std::size_t removeParticlesById(const std::vector<ParticleId>& ids);
+
+    std::size_t size() const { return particles_.size(); }
+    const std::vector<ParticleId>& ids() const { return particles_.id; }
+    const std::vector<Vector>& positions() const { return particles_.position; }
+    const std::vector<Vector>& velocities() const { return particles_.velocity; }
+    const std::vector<Spin<Dim>>& angularVelocities() const { return particles_.angularVelocity; }
+    const std::vector<double>& radii() const { return particles_.radius; }
+    const std::vector<double>& apparentRadii() const { return particles_.apparentRadius; }
+    double particleVolume(std::size_t i) const { return sphereVolume(particles_.radius[i]); }
+    double particleMass(std::size_t i) const { return 1.0/particles_.inverseMass[i]; }
+    // Index of a particle id (linear search), or size() if absent.
+    std::size_t indexOf(ParticleId id) const;
+
+    // Set-up and tests: change a particle's velocity / angular velocity.
+    void setVelocity(std::size_t i, const Vector& velocity);
+    void setAngularVelocity(std::size_t i, const Spin<Dim>& omega);
+    void setPosition(std::size_t i, const Vector& position);
+
+    // ---- fluid coupling ------------------------------------------------
+    // Fluid force on particle i held over the next advance:
+    //     F = K (fluidVelocity - v) + externalForce,
+    // K = dragCoefficient [kg/s] >= 0 (implicit part), externalForce the
+    // explicit rest (pressure gradient, ...). Stays set until changed.
+    void setFluidForce(std::size_t i, double dragCoefficient, const Vector& fluidVelocity,
+                       const Vector& externalForce);
+    // Drag K (u_f - v) actually applied to particle i, averaged over the
+    // last advance (impulse / dtFluid): the fluid gets exactly minus this.
+    Vector averageDragForce(std::size_t i) const;
+
+    // ---- time stepping -------------------------------------------------
+    // Advances by dtFluid in nSubsteps equal steps. Throws UnstableTimeStep
+    // (nothing moved) if dtFluid/nSubsteps exceeds criticalTimeStep().
+    void advance(double dtFluid, int nSubsteps);
+    TimeStepLimit criticalTimeStep() const;
+    double time() const { return time_; }
+
+    // ---- diagnostics ---------------------------------------------------
+    double kineticEnergy() const;           // translational + rotational
+    double rotationalKineticEnergy() const;
+    Vector momentum() const;
+    ContactCounts contactCounts() const;    // overlapping contacts now
+    std::vector<int> contactsPerParticle() const; // overlapping, incl. walls
+    // Throws NonFiniteState naming the particle id and position.
+    void checkFinite() const;
+    // Bytes held by particle arrays and neighbour lists.
+    std::size_t memoryBytes() const;
+    std::size_t neighbourListBuilds() const { return builds_; }
+
+    // ---- restart -------------------------------------------------------
+    SystemState<Dim> exportState() const;
+    // Replaces all particles and history by a state exported from a System
+    // with the same config; the following advance matches bitwise.
+    void importState(const SystemState<Dim>& state);
+    std::vector<ContactHistoryRecord> exportContactHistory() const;
+    // Sets the stretch of listed contacts present in the current list.
+    void importContactHistory(const std::vector<ContactHistoryRecord>& records);
+
+private:
+    SystemConfig<Dim> config_;
+    PeriodicBox<Dim> box_;
+    Particles<Dim> particles_;
+    NeighbourList<Dim> neighbours_;
+    std::unique_ptr<ForceKernel<Dim>> kernel_;
+    // Maps the particle indices the neighbour list was built with to the
+    // current ones (changed by add/remove), for history transfer.
+    std::vector<Index> listToCurrent_;
+    bool listValid_ = false;
+    bool forcesValid_ = false;
+    double time_ = 0.0;
+    double dragTime_ = 0.0;
+    std::size_t builds_ = 0;
+
+    double skin() const;
+    const std::vector<double>& reachRadius() const;
+    void rebuild();
+    void computeForces(double dt);
+    void kick(double halfStep);
+    void drift(double dt);
+    void step(double dt);
+    void ensureFluidArrays();
+    void eraseMarked(const std::vector<char>& remove);
+};
+
+} // namespace slurry::dem

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// slurryFoam DEM library: the contact force loops (see ForceKernel.hpp).
+
+#include "slurryDem/system/ForceKernel.hpp"
+
+#include "slurryDem/contact/ContactLaw.hpp"
+
+#include <cmath>
+
+namespace slurry::dem {
+
+namespace {
+
+template<int Dim, class Law>
+class ComposedForceKernel final : public ForceKernel<Dim>
+{
+public:
+    explicit ComposedForceKernel(const Law& law) : law_(law) {}
+
+    bool usesApparentRadius() const override { return decltype(Law::lubrication)::active; }
+
+    void addContactForces(ForceContext<Dim>& context) const override
+    {
+        addPairForces(context);
+        if (!context.walls.empty()) addWallForces(context);
+    }
+
+private:
+    Law law_;
+    static constexpr bool lubricated = decltype(Law::lubrication)::active;
+
+    void addPairForces(ForceContext<Dim>& context) const
+    {
+        Particles<Dim>& p = context.particles;
+        NeighbourList<Dim>& list = context.neighbours;
+        const PeriodicBox<Dim>& box = context.box;
+        const bool periodic = box.anyPeriodic();
+        const std::size_t n = p.size();
+        const double* radius = p.radius.data();
+        const double* reach = lubricated ? p.apparentRadius.data() : p.radius.data();
+        const double* inverseMass = p.inverseMass.data();
+        const Vec<Dim>* x = p.position.data();
+        const Vec<Dim>* v = p.velocity.data();
+        const Spin<Dim>* omega = p.angularVelocity.data();
+        Vec<Dim>* force = p.force.data();
+        Spin<Dim>* torque = p.torque.data();
+        const Index* partner = list.pairPartner.data();
+        auto* history = list.pairHistory.data();
+
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Index begin = list.pairStart[i], end = list.pairStart[i + 1];
+            if (begin == end) continue;
+            const Vec<Dim> xi = x[i];
+            const double ai = radius[i], reachI = reach[i];
+            Vec<Dim> forceI = Vec<Dim>::Zero();
+            Spin<Dim> torqueI = SpinTraits<Dim>::zero();
+            for (Index k = begin; k < end; ++k)
+            {
+                const Index j = partner[k];
+                Vec<Dim> d = xi - x[j];
+                if (periodic) d = box.minimumImage(d);
+                const double distance2 = d.squaredNorm();
+                const double reachIJ = reachI + reach[j];
+                if (distance2 >= reachIJ*reachIJ)
+                {
+                    history[k] = TangentialHistoryTraits<Dim>::zero();
+                    continue;
+                }
+                const double aj = radius[j];
+                const double distance = std::sqrt(distance2);
+                ContactState<Dim> c;
+                c.normal = d/distance;
+                c.gap = distance - ai - aj;
+                c.relativeVelocity = v[i] - v[j]
+                    - spinCross(omega[i], ai*c.normal) - spinCross(omega[j], aj*c.normal);
+                c.effectiveMass = 1.0/(inverseMass[i] + inverseMass[j]);
+                c.effectiveRadius = ai*aj/(ai + aj);
+                c.roughnessGap = 0.5*context.roughnessRatio*(ai + aj);
+                const ContactForce<Dim> f = law_(c, context.dt, history[k]);
+                forceI += f.total;
+                force[j] -= f.total;
+                // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j).
+                torqueI += leverCross(Vec<Dim>(-ai*c.normal), f.tangential);
+                torque[j] += leverCross(Vec<Dim>(-aj*c.normal), f.tangential);
+            }
+            force[i] += forceI;
+            torque[i] += torqueI;
+        }
+    }
+
+    void addWallForces(ForceContext<Dim>& context) const
+    {
+        Particles<Dim>& p = context.particles;
+        NeighbourList<Dim>& list = context.neighbours;
+        const std::size_t pairs = list.wallParticle.size();
+        // Contact points already used by this particle: a particle touching
+        // the shared vertex or edge of two wall pieces feels one contact.
+        constexpr int remembered = 8;
+        Vec<Dim> usedPoint[remembered];
+        int used = 0;
+        Index previousParticle = NeighbourList<Dim>::invalidIndex;
+        for (std::size_t k = 0; k < pairs; ++k)
+        {
+            const Index i = list.wallParticle[k];
+            if (i != previousParticle) { used = 0; previousParticle = i; }
+            const Vec<Dim>& xi = p.position[i];
+            const double ai = p.radius[i];
+            const double reach = lubricated ? p.apparentRadius[i] : ai;
+            const Vec<Dim> q = closestPoint(context.walls[list.wallIndex[k]], xi);
+            const Vec<Dim> d = xi - q;
+            const double distance2 = d.squaredNorm();
+            bool duplicate = false;
+            for (int u = 0; u < used; ++u)
+                duplicate = duplicate || (usedPoint[u] - q).squaredNorm() < 1e-18*ai*ai;
+            if (distance2 >= reach*reach || distance2 == 0.0 || duplicate)
+            {
+                list.wallHistory[k] = TangentialHistoryTraits<Dim>::zero();
+                continue;
+            }
+            if (used < remembered) usedPoint[used++] = q;
+            const double distance = std::sqrt(distance2);
+            ContactState<Dim> c;
+            c.normal = d/distance;
+            c.gap = distance - ai;
+            c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai*c.normal);
+            c.effectiveMass = 1.0/p.inverseMass[i];
+            c.effectiveRadius = ai;
+            c.roughnessGap = context.roughnessRatio*ai;
+            const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[k]);
+            p.force[i] += f.total;
+            p.torque[i] += leverCross(Vec<Dim>(-ai*c.normal), f.tangential);
+        }
+    }
+};
+
+// Composition, one part at a time: each level picks one part and passes the
+// choice on, so adding a part adds one branch, not a list of combinations.
+template<int Dim, class Normal, class Tangential>
+std::unique_ptr<ForceKernel<Dim>> withLubrication(const ContactSettings& s, double viscosity,
+                                                  const Normal& normal,
+                                                  const Tangential& tangential)
+{
+    if (s.lubrication)
+    {
+        using Law = ContactLaw<Normal, Tangential, ApparentRadiusLubrication>;
+        return std::make_unique<ComposedForceKernel<Dim, Law>>(
+            Law{normal, tangential, makeLubrication(s, viscosity)});
+    }
+    using Law = ContactLaw<Normal, Tangential, NoLubrication>;
+    return std::make_unique<ComposedForceKernel<Dim, Law>>(Law{normal, tangential, {}});
+}
+
+template<int Dim, class Normal>
+std::unique_ptr<ForceKernel<Dim>> withTangential(const ContactSettings& s, double viscosity,
+                                                 const Normal& normal)
+{
+    if (s.tangentialModel == TangentialModel::coulombSpring)
+        return withLubrication<Dim>(s, viscosity, normal, CoulombSpring{s.frictionCoefficient});
+    return withLubrication<Dim>(s, viscosity, normal, NoFriction{});
+}
+
+} // namespace
+
+template<int Dim>
+std::unique_ptr<ForceKernel<Dim>> makeForceKernel(const ContactSettings& settings,
+                                                  double viscosity)
+{
+    if (settings.normalModel == NormalModel::hertz)
+        return withTangential<Dim>(settings, viscosity, makeHertzNormal(settings));
+    return withTangential<Dim>(settings, viscosity, makeLinearNormal(settings));
+}
+
+template std::unique_ptr<ForceKernel<2>> makeForceKernel<2>(const ContactSettings&, double);
+template std::unique_ptr<ForceKernel<3>> makeForceKernel<3>(const ContactSettings&, double);
+
+} // namespace slurry::dem

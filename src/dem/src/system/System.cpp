@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// slurryFoam DEM library: particle bookkeeping and time integration of the
+// System (restart and diagnostics live in SystemState.cpp).
+
+#include "slurryDem/system/System.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace slurry::dem {
+
+template<int Dim>
+System<Dim>::System(const SystemConfig<Dim>& config)
+    : config_(config),
+      kernel_(makeForceKernel<Dim>(config.contact, config.fluidViscosity))
+{
+    box_.lower = config.boxLower;
+    box_.upper = config.boxUpper;
+    box_.periodic = config.periodic;
+    for (int a = 0; a < Dim; ++a)
+        if (box_.periodic[a] && !(box_.upper[a] > box_.lower[a]))
+            throw std::invalid_argument("SystemConfig: a periodic axis needs boxUpper > boxLower");
+}
+
+template<int Dim> System<Dim>::~System() = default;
+template<int Dim> System<Dim>::System(System&&) noexcept = default;
+template<int Dim> System<Dim>& System<Dim>::operator=(System&&) noexcept = default;
+
+template<int Dim>
+Index System<Dim>::addParticle(ParticleId id, const Vector& position, const Vector& velocity,
+                               double radius, double apparentRadius, double density)
+{
+    if (!(radius > 0.0) || !(density > 0.0))
+        throw std::invalid_argument("addParticle: radius and density must be > 0");
+    if (apparentRadius < radius) apparentRadius = radius;
+    const double mass = density*sphereVolume(radius);
+    Particles<Dim>& p = particles_;
+    p.id.push_back(id);
+    p.radius.push_back(radius);
+    p.apparentRadius.push_back(apparentRadius);
+    p.inverseMass.push_back(1.0/mass);
+    p.inverseInertia.push_back(1.0/sphereInertia(mass, radius));
+    Vector x = position;
+    box_.wrap(x);
+    p.position.push_back(x);
+    p.velocity.push_back(velocity);
+    p.force.push_back(Vector::Zero());
+    p.angularVelocity.push_back(SpinTraits<Dim>::zero());
+    p.torque.push_back(SpinTraits<Dim>::zero());
+    if (p.hasFluidForces())
+    {
+        p.dragCoefficient.push_back(0.0);
+        p.fluidVelocity.push_back(Vector::Zero());
+        p.externalForce.push_back(Vector::Zero());
+        p.dragImpulse.push_back(Vector::Zero());
+    }
+    listValid_ = false;
+    forcesValid_ = false;
+    return Index(p.size() - 1);
+}
+
+template<int Dim>
+void System<Dim>::eraseMarked(const std::vector<char>& remove)
+{
+    const std::size_t n = particles_.size();
+    std::vector<Index> oldToNew(n, NeighbourList<Dim>::invalidIndex);
+    Index kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!remove[i]) oldToNew[i] = kept++;
+    particles_.forEachArray([&](auto& array) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (oldToNew[i] != NeighbourList<Dim>::invalidIndex) array[oldToNew[i]] = array[i];
+        array.resize(kept);
+    });
+    for (Index& current : listToCurrent_)
+        if (current != NeighbourList<Dim>::invalidIndex) current = oldToNew[current];
+    listValid_ = false;
+    forcesValid_ = false;
+}
+
+template<int Dim>
+std::size_t System<Dim>::removeParticles(const std::vector<std::size_t>& indices)
+{
+    std::vector<char> remove(particles_.size(), 0);
+    std::size_t count = 0;
+    for (std::size_t i : indices)
+    {
+        if (i >= remove.size())
+            throw std::out_of_range("removeParticles: index " + std::to_string(i)
+                                    + " >= particle count " + std::to_string(remove.size()));
+        if (!remove[i]) { remove[i] = 1; ++count; }
+    }
+    if (count > 0) eraseMarked(remove);
+    return count;
+}
+
+template<int Dim>
+std::size_t System<Dim>::removeParticlesById(const std::vector<ParticleId>& ids)
+{
+    std::vector<ParticleId> wanted(ids);
+    std::sort(wanted.begin(), wanted.end());
+    std::vector<std::size_t> indices;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (std::binary_search(wanted.begin(), wanted.end(), particles_.id[i])) indices.push_back(i);
+    return removeParticles(indices);
+}
+
+template<int Dim>
+std::size_t System<Dim>::indexOf(ParticleId id) const
+{
+    const auto found = std::find(particles_.id.begin(), particles_.id.end(), id);
+    return std::size_t(found - particles_.id.begin());
+}
+
+template<int Dim>
+void System<Dim>::setVelocity(std::size_t i, const Vector& velocity)
+{
+    particles_.velocity.at(i) = velocity;
+}
+
+template<int Dim>
+void System<Dim>::setAngularVelocity(std::size_t i, const Spin<Dim>& omega)
+{
+    particles_.angularVelocity.at(i) = omega;
+}
+
+template<int Dim>
+void System<Dim>::setPosition(std::size_t i, const Vector& position)
+{
+    Vector x = position;
+    box_.wrap(x);
+    particles_.position.at(i) = x;
+    listValid_ = false;
+    forcesValid_ = false;
+}
+
+template<int Dim>
+void System<Dim>::ensureFluidArrays()
+{
+    if (particles_.hasFluidForces() || particles_.size() == 0) return;
+    const std::size_t n = particles_.size();
+    particles_.dragCoefficient.assign(n, 0.0);
+    particles_.fluidVelocity.assign(n, Vector::Zero());
+    particles_.externalForce.assign(n, Vector::Zero());
+    particles_.dragImpulse.assign(n, Vector::Zero());
+}
+
+template<int Dim>
+void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient,
+                                const Vector& fluidVelocity, const Vector& externalForce)
+{
+    if (i >= particles_.size()) throw std::out_of_range("setFluidForce: bad index");
+    if (!(dragCoefficient >= 0.0))
+        throw std::invalid_argument("setFluidForce: drag coefficient must be >= 0");
+    ensureFluidArrays();
+    particles_.dragCoefficient[i] = dragCoefficient;
+    particles_.fluidVelocity[i] = fluidVelocity;
+    particles_.externalForce[i] = externalForce;
+}
+
+template<int Dim>
+typename System<Dim>::Vector System<Dim>::averageDragForce(std::size_t i) const
+{
+    if (!particles_.hasFluidForces() || dragTime_ == 0.0) return Vector::Zero();
+    return particles_.dragImpulse.at(i)/dragTime_;
+}
+
+template<int Dim>
+double System<Dim>::skin() const
+{
+    if (config_.skin > 0.0) return config_.skin;
+    double largest = 0.0;
+    for (double r : particles_.apparentRadius) largest = std::max(largest, r);
+    return 0.25*largest;
+}
+
+template<int Dim>
+const std::vector<double>& System<Dim>::reachRadius() const
+{
+    return kernel_->usesApparentRadius() ? particles_.apparentRadius : particles_.radius;
+}
+
+template<int Dim>
+void System<Dim>::rebuild()
+{
+    Particles<Dim>& p = particles_;
+    const std::size_t n = p.size();
+    for (Vector& x : p.position) box_.wrap(x);
+    const double skinLength = skin();
+    double largestReach = 0.0;
+    for (double r : reachRadius())
+        largestReach = std::max(largestReach, r);
+    const double reach = 2.0*largestReach + skinLength;
+
+    NeighbourList<Dim> previous = std::move(neighbours_);
+    neighbours_ = NeighbourList<Dim>();
+    neighbours_.bin(p.position, box_, reach);
+
+    std::vector<Index> currentToNew(n);
+    std::iota(currentToNew.begin(), currentToNew.end(), Index(0));
+    if (config_.sortParticles)
+    {
+        const std::vector<Index>& order = neighbours_.cellOrder();
+        for (std::size_t k = 0; k < n; ++k) currentToNew[order[k]] = Index(k);
+        p.forEachArray([&](auto& array) {
+            auto sorted = array;
+            for (std::size_t k = 0; k < n; ++k) sorted[k] = array[order[k]];
+            array.swap(sorted);
+        });
+        neighbours_.bin(p.position, box_, reach); // now the identity order
+    }
+    // Without lubrication contacts start at the real radius.
+    neighbours_.build(p, reachRadius(), box_, config_.walls, skinLength);
+
+    std::vector<Index> previousToNew(listToCurrent_.size(), NeighbourList<Dim>::invalidIndex);
+    for (std::size_t l = 0; l < listToCurrent_.size(); ++l)
+        if (listToCurrent_[l] != NeighbourList<Dim>::invalidIndex)
+            previousToNew[l] = currentToNew[listToCurrent_[l]];
+    neighbours_.transferHistory(previous, previousToNew);
+
+    listToCurrent_.resize(n);
+    std::iota(listToCurrent_.begin(), listToCurrent_.end(), Index(0));
+    listValid_ = true;
+    ++builds_;
+}
+
+template<int Dim>
+void System<Dim>::computeForces(double dt)
+{
+    Particles<Dim>& p = particles_;
+    const std::size_t n = p.size();
+    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
+    const Vector g = config_.gravity;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        // Weight less the displaced fluid's (buoyancy off: fluidDensity 0).
+        const double a = p.radius[i];
+        const double apparentMass = 1.0/p.inverseMass[i] - fluidDensity*sphereVolume(a);
+        p.force[i] = apparentMass*g;
+        p.torque[i] = SpinTraits<Dim>::zero();
+    }
+    ForceContext<Dim> context{p, neighbours_, config_.walls, box_,
+                              config_.contact.roughnessRatio, dt};
+    kernel_->addContactForces(context);
+}
+
+template<int Dim>
+void System<Dim>::kick(double h)
+{
+    Particles<Dim>& p = particles_;
+    const std::size_t n = p.size();
+    if (p.hasFluidForces())
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            // The external fluid force is held, so it is added here rather
+            // than stored with the contact forces.
+            const Vector acceleration = (p.force[i] + p.externalForce[i])*p.inverseMass[i];
+            const double rate = p.dragCoefficient[i]*p.inverseMass[i]; // 1 / response time
+            if (rate > 0.0)
+            {
+                // Exact solution of dv/dt = a + rate (u_f - v) over h.
+                const double relaxed = -std::expm1(-rate*h);
+                const Vector dv = acceleration*(relaxed/rate) + (p.fluidVelocity[i] - p.velocity[i])*relaxed;
+                p.dragImpulse[i] += (dv - acceleration*h)/p.inverseMass[i];
+                p.velocity[i] += dv;
+            }
+            else
+            {
+                p.velocity[i] += acceleration*h;
+            }
+        }
+    }
+    else
+    {
+        for (std::size_t i = 0; i < n; ++i) p.velocity[i] += p.force[i]*(p.inverseMass[i]*h);
+    }
+    if (config_.rotation)
+        for (std::size_t i = 0; i < n; ++i)
+            p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*h);
+}
+
+template<int Dim>
+void System<Dim>::drift(double dt)
+{
+    Particles<Dim>& p = particles_;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) p.position[i] += p.velocity[i]*dt;
+}
+
+template<int Dim>
+void System<Dim>::step(double dt)
+{
+    if (!listValid_) rebuild();
+    if (!forcesValid_)
+    {
+        computeForces(0.0); // evaluate only: the history must not advance
+        forcesValid_ = true;
+    }
+    kick(0.5*dt);
+    drift(dt);
+    if (neighbours_.needsRebuild(particles_.position, box_, skin())) rebuild();
+    computeForces(dt);
+    kick(0.5*dt);
+    time_ += dt;
+}
+
+template<int Dim>
+TimeStepLimit System<Dim>::criticalTimeStep() const
+{
+    const std::size_t n = particles_.size();
+    if (n == 0) return {std::numeric_limits<double>::infinity(), "no particles"};
+    std::size_t lightest = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (particles_.inverseMass[i] > particles_.inverseMass[lightest]) lightest = i;
+    return dem::criticalTimeStep(config_.contact, config_.timeStepGuard, config_.fluidViscosity,
+                                 1.0/particles_.inverseMass[lightest], particles_.radius[lightest]);
+}
+
+template<int Dim>
+void System<Dim>::advance(double dtFluid, int nSubsteps)
+{
+    if (!(dtFluid > 0.0) || nSubsteps < 1)
+        throw std::invalid_argument("advance: need dtFluid > 0 and nSubsteps >= 1");
+    const double dt = dtFluid/nSubsteps;
+    const TimeStepLimit limit = criticalTimeStep();
+    if (dt > limit.criticalStep) throw UnstableTimeStep(dt, limit);
+    if (particles_.hasFluidForces())
+        std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
+    for (int s = 0; s < nSubsteps; ++s) step(dt);
+    dragTime_ = dtFluid;
+    for (Vector& x : particles_.position) box_.wrap(x);
+}
+
+template class System<2>;
+template class System<3>;
+
+} // namespace slurry::dem

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Unit tests of the DEM library (GoogleTest, seconds in total).
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(demUnitTests
+    testMain.cpp
+)
+target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
+target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
+gtest_discover_tests(demUnitTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)
