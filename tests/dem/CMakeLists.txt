@@ -6,6 +6,8 @@ include(GoogleTest)
 
 add_executable(demUnitTests
     testMain.cpp
+    testContactLaws.cpp
+    testCollisions.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
