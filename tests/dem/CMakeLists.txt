@@ -8,6 +8,7 @@ add_executable(demUnitTests
     testMain.cpp
     testContactLaws.cpp
     testCollisions.cpp
+    testFriction.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -135,6 +135,6 @@ TYPED_TEST(DryCollision, undampedCollisionsConserveEnergy)
         }
         touching = now;
     }
-    RecordProperty("worstRelativeEnergyError", std::to_string(worst));
+    this->RecordProperty("worstRelativeEnergyError", std::to_string(worst));
     EXPECT_LT(worst, 1e-6);
 }
