@@ -1,0 +1,366 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Application
+    seedParticles
+
+Group
+    grpPreProcessingUtilities
+
+Description
+    Fills a region of a case's mesh with non-overlapping spherical particles
+    at a requested volumetric concentration cv and writes the initial
+    particle file 0/particles (or the -time directory) read by slurryDemFoam.
+
+    Random sequential insertion: diameters are drawn until their volume
+    reaches cv times the region volume (largest first), then each is placed
+    at uniformly random centres until it overlaps no other sphere and keeps
+    clear of the boundaries (see seedingDomain). Same seed, same file.
+
+    2D meshes (one cell thick, empty front and back): centres on the
+    mid-plane; cv = sphere volume / (region area x depth), the slab
+    convention of DESIGN.md, reported with the 2D area fraction beside it.
+
+    Dictionary system/seedParticlesDict:
+    \verbatim
+        region        { type box; min (0 0 0); max (0.5 2e-3 6e-4); } // opt.
+        concentration 0.14;                          // cv, (0, 1)
+        diameter      { type fixed; value 0.6e-3; }  // or uniform, normal
+        seed          1;                             // default 1
+        wallGap       0;           // extra wall clearance / radius, >= 0
+        velocity      (0 0 0);     // initial velocity [m/s]
+        maxAttempts   1000000;     // failed attempts for one particle
+    \endverbatim
+
+Usage
+    seedParticles [-time t] [-dict file]
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "polyMesh.H"
+#include "IOdictionary.H"
+#include "Random.H"
+#include "checkedRead.H"
+#include "diameterDistribution.H"
+#include "seedingDomain.H"
+#include "overlapGrid.H"
+#include "particleFile.H"
+#include "mathematicalConstants.H"
+
+#include <algorithm>
+#include <functional>
+
+using namespace Foam;
+using namespace Foam::seeding;
+
+namespace
+{
+
+// Jamming limits of random sequential insertion of equal discs (area
+// fraction, Feder 1980) and spheres (volume fraction, Talbot et al. 1991),
+// and the densest packings (hexagonal discs, fcc spheres)
+const scalar jammingArea2D = 0.547;
+const scalar jammingVolume3D = 0.384;
+const scalar densestArea2D = 0.9069;
+const scalar densestVolume3D = 0.7405;
+
+scalar sphereVolume(const scalar d)
+{
+    return constant::mathematical::pi/6*pow3(d);
+}
+
+scalar discArea(const scalar d)
+{
+    return constant::mathematical::pi/4*sqr(d);
+}
+
+
+//- Diameters, largest first, whose volume comes closest to targetVolume
+scalarList drawDiameters
+(
+    const diameterDistribution& diameters,
+    const scalar targetVolume,
+    Random& rnd
+)
+{
+    const scalar expected = targetVolume/sphereVolume(diameters.minDiameter());
+    if (expected > 1e8)
+    {
+        FatalErrorInFunction
+            << "up to " << expected << " particles requested: more than 1e8"
+            << exit(FatalError);
+    }
+
+    DynamicList<scalar> drawn;
+    scalar volume = 0;
+    for (;;)
+    {
+        // Take the next one only if that brings the total closer
+        const scalar d = diameters.sample(rnd);
+        if (volume + 0.5*sphereVolume(d) > targetVolume)
+        {
+            break;
+        }
+        drawn.append(d);
+        volume += sphereVolume(d);
+    }
+
+    // Largest first: big spheres find room while the region is empty
+    std::stable_sort(drawn.begin(), drawn.end(), std::greater<scalar>());
+    return scalarList(std::move(drawn));
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Seed a region of the mesh with non-overlapping random particles at a"
+        " volumetric concentration; writes <time>/particles for slurryDemFoam"
+    );
+    argList::noParallel();
+    argList::addOption
+    (
+        "dict", "file", "Alternative dictionary (default system/seedParticlesDict)"
+    );
+    argList::addOption
+    (
+        "time", "time", "Write into this time directory (default startTime)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createPolyMesh.H"
+
+    if (args.found("time"))
+    {
+        runTime.setTime(args.get<scalar>("time"), 0);
+    }
+
+    const IOdictionary seedDict
+    (
+        IOobject::selectIO
+        (
+            IOobject
+            (
+                "seedParticlesDict",
+                runTime.system(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            ),
+            args.get<fileName>("dict", "")
+        )
+    );
+
+    // Settings
+
+    const scalar cv =
+        getInRange(seedDict, "concentration", {0, 1, true, true});
+
+    if (!seedDict.isDict("diameter"))
+    {
+        FatalIOErrorInFunction(seedDict)
+            << "mandatory sub-dictionary 'diameter' missing in "
+            << seedDict.name() << ", e.g. diameter { type fixed; value 0.6e-3; }"
+            << "; valid types: "
+            << flatOutput(diameterDistribution::typeNames.sortedToc())
+            << exit(FatalIOError);
+    }
+    const diameterDistribution diameters(seedDict.subDict("diameter"));
+
+    const label seed = seedDict.getOrDefault<label>("seed", 1);
+    const scalar wallGap =
+        getInRangeOrDefault(seedDict, "wallGap", 0, {0, GREAT, false, false});
+    vector velocity = seedDict.getOrDefault<vector>("velocity", Zero);
+    const label maxAttempts = label
+    (
+        getInRangeOrDefault
+        (
+            seedDict, "maxAttempts", 1000000, {1, labelMax, false, false}
+        )
+    );
+
+    const seedingDomain domain(mesh, seedDict, wallGap);
+    domain.report(Info);
+
+    if (domain.twoD() && mag(velocity[domain.emptyDir()]) > 0)
+    {
+        WarningInFunction
+            << "velocity " << velocity << " has a component in the empty"
+            << " direction of the 2D mesh: set to zero" << endl;
+        velocity[domain.emptyDir()] = 0;
+    }
+
+    // Sizes
+
+    Random rnd(seed);
+    const scalarList d = drawDiameters(diameters, cv*domain.regionVolume(), rnd);
+    const label n = d.size();
+
+    scalar solidVolume = 0;
+    scalar discAreaSum = 0;
+    for (const scalar di : d)
+    {
+        solidVolume += sphereVolume(di);
+        discAreaSum += discArea(di);
+    }
+    const scalar cvDrawn = solidVolume/domain.regionVolume();
+
+    // Fill fraction in the insertion's own terms: area fraction in 2D
+    const scalar fill =
+        domain.twoD() ? discAreaSum/domain.regionArea() : cvDrawn;
+    const scalar cvPerFill = fill > 0 ? cvDrawn/fill : 1;
+    const word fillName = domain.twoD() ? "area fraction" : "volume fraction";
+
+    const scalar limit = diameters.monodisperse()
+        ? (domain.twoD() ? jammingArea2D : jammingVolume3D)
+        : (domain.twoD() ? densestArea2D : densestVolume3D);
+    const word limitName = diameters.monodisperse()
+        ? "the jamming limit of random sequential insertion"
+        : "the densest packing of equal spheres";
+
+    if (fill > limit)
+    {
+        FatalIOErrorInFunction(seedDict)
+            << "keyword 'concentration' in " << seedDict.name() << ": "
+            << cv << " cannot be seeded. It is " << fillName << " " << fill
+            << " for these diameters" << (domain.twoD() ? " and depth" : "")
+            << ", above " << limitName << ", " << fillName << " " << limit
+            << ", that is a reachable maximum of concentration "
+            << limit*cvPerFill
+            << (domain.twoD() ? " (slab convention)" : "") << "." << nl
+            << "    Hint: seed at most concentration " << limit*cvPerFill
+            << " (narrow channels jam a little below it) and reach denser"
+            << " packs by settling or compacting them in slurryDemFoam."
+            << exit(FatalIOError);
+    }
+
+    Info<< nl << "Seeding " << n << " particles, diameter "
+        << diameters.description() << ", seed " << seed << nl << endl;
+
+    // Random sequential insertion
+
+    boundBox gridBounds(domain.meshBounds());
+    gridBounds.inflate(0.01);
+    overlapGrid grid(gridBounds, max(diameters.maxDiameter(), SMALL));
+
+    scalar totalAttempts = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar r = 0.5*d[i];
+        bool placed = false;
+
+        for (label attempt = 0; attempt < maxAttempts && !placed; ++attempt)
+        {
+            ++totalAttempts;
+            point c;
+            if (!domain.sampleCentre(rnd, r, c))
+            {
+                FatalIOErrorInFunction(seedDict)
+                    << "a particle of diameter " << d[i] << " does not fit"
+                    << " in the region " << domain.region()
+                    << " of " << seedDict.name()
+                    << exit(FatalIOError);
+            }
+            if
+            (
+                grid.overlaps(c, r)
+             || !domain.clearOfBoundaries(c, r)
+             || !domain.insideMesh(c)
+            )
+            {
+                continue;
+            }
+
+            bool imageClashes = false;
+            for (const vector& shift : domain.imageShifts())
+            {
+                const point image = c + shift;
+                if
+                (
+                    domain.nearMesh(image, r)
+                 && (
+                        grid.overlaps(image, r)
+                     || !domain.clearOfBoundaries(image, r)
+                    )
+                )
+                {
+                    imageClashes = true;
+                    break;
+                }
+            }
+            if (!imageClashes)
+            {
+                grid.insert(c, r);
+                placed = true;
+            }
+        }
+
+        if (!placed)
+        {
+            scalar placedVolume = 0;
+            for (label j = 0; j < i; ++j)
+            {
+                placedVolume += sphereVolume(d[j]);
+            }
+            const scalar cvReached = placedVolume/domain.regionVolume();
+            FatalIOErrorInFunction(seedDict)
+                << "random sequential insertion jammed: placed " << i
+                << " of " << n << " particles (concentration " << cvReached
+                << ", " << fillName << " " << cvReached/cvPerFill
+                << "), then " << maxAttempts << " (maxAttempts) failed"
+                << " attempts for the next one, diameter " << d[i] << "."
+                << nl << "    keyword 'concentration' in " << seedDict.name()
+                << ": requested " << cv << "; this region reached "
+                << cvReached << " (" << limitName << " would be " << limit
+                << ", concentration " << limit*cvPerFill
+                << ", in an open region)." << nl
+                << "    Hint: lower 'concentration' or raise 'maxAttempts'."
+                << exit(FatalIOError);
+        }
+    }
+
+    // Report and write
+
+    const scalarField radius(0.5*d);
+    Info<< "Seeded " << n << " particles ("
+        << (domain.twoD()
+            ? "2D slab convention: cv = sphere volume/(region area x depth)"
+            : "cv = sphere volume/region volume") << ")" << nl
+        << "    concentration cv    " << cvDrawn << " (requested " << cv
+        << ")" << nl;
+    if (domain.twoD())
+    {
+        Info<< "    2D area fraction    " << fill << nl;
+    }
+    Info<< "    solid volume        " << solidVolume << " m3" << nl
+        << "    diameter min/max    " << (n ? 2*min(radius) : 0) << " "
+        << (n ? 2*max(radius) : 0) << " m" << nl
+        << "    insertion attempts  " << totalAttempts << nl;
+
+    const fileName path = writeParticleFile
+    (
+        IOobject
+        (
+            "particles",
+            runTime.timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        vectorField(grid.centres()),
+        vectorField(n, velocity),
+        radius
+    );
+
+    Info<< nl << "Wrote " << path << nl << "End" << nl << endl;
+
+    return 0;
+}
