@@ -9,6 +9,7 @@ add_executable(demUnitTests
     testContactLaws.cpp
     testCollisions.cpp
     testFriction.cpp
+    testNeighbourSearch.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
