@@ -10,6 +10,7 @@ add_executable(demUnitTests
     testCollisions.cpp
     testFriction.cpp
     testNeighbourSearch.cpp
+    testImmersedImpact.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
