@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Independent check of a particle file written by seedParticles in a 2D
+plane channel [0, L] x [0, W] x [0, depth] (walls at y = 0 and y = W, empty
+z): the format contract, the concentration (slab convention: sphere volume
+over L W depth), no overlaps (across the x-period with --periodic), no wall
+overlap, centres inside the mesh on the mid-plane, diameters within range.
+Prints the figures; exit code 0 when every check holds."""
+import argparse
+import math
+import re
+import sys
+
+p = argparse.ArgumentParser()
+p.add_argument("file")
+p.add_argument("--L", type=float, required=True)
+p.add_argument("--W", type=float, required=True)
+p.add_argument("--depth", type=float, required=True)
+p.add_argument("--cv", type=float, required=True, help="requested cv")
+p.add_argument("--tol", type=float, default=1.0, help="cv tolerance, %% of cv")
+p.add_argument("--dmin", type=float, help="smallest allowed diameter")
+p.add_argument("--dmax", type=float, help="largest allowed diameter")
+p.add_argument("--periodic", action="store_true", help="x-periodic channel")
+a = p.parse_args()
+
+text = open(a.file).read()
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+def scalar_entry(key):
+    m = re.search(r"^%s\s+(\S+);" % key, text, re.M)
+    check(m is not None, "entry %s missing" % key)
+    return int(m.group(1)) if m else -1
+
+
+def list_entry(key, kind):
+    m = re.search(r"^%s\s+List<%s>\s+(\d+)\s*\((.*?)\n\)\s*;" % (key, kind),
+                  text, re.M | re.S)
+    check(m is not None, "entry %s List<%s> N (...) missing" % (key, kind))
+    if not m:
+        return []
+    body = m.group(2)
+    if kind == "vector":
+        items = [tuple(map(float, v.split()))
+                 for v in re.findall(r"\(([^()]*)\)", body)]
+    else:
+        items = [float(v) for v in body.split()]
+    check(len(items) == int(m.group(1)),
+          "%s: %d items, header says %s" % (key, len(items), m.group(1)))
+    return items
+
+
+check(re.search(r"class\s+dictionary;", text) is not None, "class dictionary")
+check(re.search(r"object\s+particles;", text) is not None, "object particles")
+n = scalar_entry("nParticles")
+check(scalar_entry("nextId") == n, "nextId != nParticles")
+ids = list_entry("id", "label")
+pos = list_entry("position", "vector")
+vel = list_entry("velocity", "vector")
+omega = list_entry("angularVelocity", "vector")
+rad = list_entry("radius", "scalar")
+for name, lst in (("id", ids), ("position", pos), ("velocity", vel),
+                  ("angularVelocity", omega), ("radius", rad)):
+    check(len(lst) == n, "%s has %d items, nParticles %d" % (name, len(lst), n))
+check([int(i) for i in ids] == list(range(n)), "ids are not 0..N-1")
+check(all(o == (0.0, 0.0, 0.0) for o in omega), "angularVelocity not zero")
+
+# Concentration, slab convention, and the 2D area fraction
+V = a.L * a.W * a.depth
+solid = sum(4.0 / 3.0 * math.pi * r**3 for r in rad)
+cv = solid / V
+area = sum(math.pi * r * r for r in rad) / (a.L * a.W)
+err = 100.0 * (cv - a.cv) / a.cv
+print("particles %d, cv %.6f (requested %.6f, error %+.3f%%, tolerance %g%%),"
+      " 2D area fraction %.6f, solid volume %.6g m3"
+      % (n, cv, a.cv, err, a.tol, area, solid))
+check(abs(err) <= a.tol, "cv %.6f off the requested %.6f by %+.3f%%" % (cv, a.cv, err))
+
+# Diameters
+dmin = 2 * min(rad) if rad else 0
+dmax = 2 * max(rad) if rad else 0
+print("diameter min %.6g max %.6g m" % (dmin, dmax))
+if a.dmin is not None:
+    check(dmin >= a.dmin, "diameter %.9g below min %.9g" % (dmin, a.dmin))
+if a.dmax is not None:
+    check(dmax <= a.dmax, "diameter %.9g above max %.9g" % (dmax, a.dmax))
+
+# Inside the mesh, on the mid-plane, clear of the walls (and of the open
+# inlet/outlet unless periodic)
+eps = 1e-12
+worstWall = math.inf
+for (x, y, z), r in zip(pos, rad):
+    worstWall = min(worstWall, (y - r) / r, (a.W - y - r) / r)
+    check(abs(z - 0.5 * a.depth) <= eps * a.depth, "centre off the mid-plane z %.17g" % z)
+    if a.periodic:
+        check(0 <= x <= a.L, "centre x %.17g outside [0, L]" % x)
+    else:
+        check(x - r >= -eps * r and x + r <= a.L + eps * r,
+              "sphere at x %.17g crosses inlet/outlet" % x)
+if pos:
+    print("smallest wall gap %.3g radii" % worstWall)
+check(worstWall >= -eps, "a sphere overlaps a wall (gap %.3g radii)" % worstWall)
+
+# Overlaps: sweep in x, with the periodic images near the ends
+pts = [(x, y, r, i) for i, ((x, y, z), r) in enumerate(zip(pos, rad))]
+reach = 2 * max(rad) if rad else 0
+if a.periodic:
+    pts += [(x + a.L, y, r, i) for x, y, r, i in pts if x < reach]
+    pts += [(x - a.L, y, r, i) for x, y, r, i in pts if a.L - reach < x <= a.L]
+pts.sort()
+worst = math.inf
+for k, (x, y, r, i) in enumerate(pts):
+    for x2, y2, r2, j in pts[k + 1:]:
+        if x2 - x >= reach:
+            break
+        if i == j:
+            continue
+        gap = math.hypot(x2 - x, y2 - y) / (r + r2) - 1
+        worst = min(worst, gap)
+if len(pts) > 1:
+    print("smallest pair gap %.3g (fraction of the sum of radii)" % worst)
+check(worst >= -eps, "two spheres overlap (gap %.3g)" % worst)
+
+for f in failures[:10]:
+    print("FAILED:", f)
+sys.exit(1 if failures else 0)
