@@ -13,7 +13,5 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 enable_testing()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/dem/CMakeLists.txt)
-    add_subdirectory(src/dem)
-endif()
+add_subdirectory(src/dem)
 add_subdirectory(tests)

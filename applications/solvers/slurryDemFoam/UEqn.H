@@ -9,7 +9,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-const volScalarField porosityNu("porosityNu", porosity*laminarTransport.nu());
+const volScalarField porosityNu("porosityNu", porosity*nu);
 
 fvVectorMatrix UEqn
 (

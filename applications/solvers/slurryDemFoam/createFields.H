@@ -34,6 +34,7 @@ setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
 
 singlePhaseTransportModel laminarTransport(U, phi);
+volScalarField nu("nu", laminarTransport.nu());
 
 const dictionary& transportDict = laminarTransport;
 
@@ -100,3 +101,18 @@ volVectorField particleForceExplicit
     dimensionedVector(dimForce/dimVolume, Zero),
     zeroGradientFvPatchVectorField::typeName
 );
+
+// The particles, when the case has constant/demProperties (else water only)
+autoPtr<slurry::demCloud> particles;
+if
+(
+    IOobject("demProperties", runTime.constant(), mesh)
+   .typeHeaderOk<IOdictionary>(true)
+)
+{
+    particles = slurry::demCloud::New
+    ({
+        U, p, rho, nu, drivingPressureGradient,
+        porosity, particleDragCoeff, particleForceExplicit
+    });
+}

@@ -24,6 +24,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "demCloud.H"
 
 int main(int argc, char *argv[])
 {
@@ -58,6 +59,12 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         laminarTransport.correct();
+        nu = laminarTransport.nu();
+
+        if (particles)
+        {
+            particles->evolve();
+        }
 
         porosityf = fvc::interpolate(porosity);
         porosityPhi = porosityf*phi;

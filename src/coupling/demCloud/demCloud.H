@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::demCloud
+
+Description
+    The sand particles on the fluid mesh: the only place that sees both the
+    OpenFOAM fields and the DEM library. Once per fluid step, evolve():
+      1. interpolates the fluid velocity to the particles and gives the DEM
+         each particle's drag coefficient K (semi-implicit: the DEM applies
+         K (u_f - v) with the particle velocity of every substep, exactly
+         integrated, so a fluid step above the particle response time m/K
+         stays stable at dense packing), and the explicit fluid forces:
+         pressure gradient -V_p grad(p) and V_p G (model A);
+      2. advances the DEM by nSubsteps;
+      3. locates the particles; those that left through an open patch are
+         removed and counted, or re-injected at the inlet (recycleOutflow);
+         a particle crossing anything else stops the run;
+      4. maps the solid volume to the porosity field and the time-averaged
+         drag to the fluid source, implicit part particleDragCoeff and
+         explicit part particleForceExplicit.
+
+    Set up from constant/demProperties and constant/couplingProperties;
+    particles read from <startTime>/particles and written there at every
+    write time, with VTK PolyData in VTK/particles (particles.vtp.series).
+    Walls come from the mesh's wall patches, periodicity from its cyclic
+    patches, 2D from its empty patches.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurryDemCloud_H
+#define slurryDemCloud_H
+
+#include "volFields.H"
+#include "regIOobject.H"
+
+namespace Foam
+{
+namespace slurry
+{
+
+class demCloud
+:
+    public regIOobject
+{
+public:
+
+    //- Fluid fields the cloud couples to
+    struct fluidFields
+    {
+        const volVectorField& U;
+        const volScalarField& p;            // kinematic
+        const dimensionedScalar& rho;
+        const volScalarField& nu;
+        const dimensionedVector& drivingPressureGradient;
+        volScalarField& porosity;
+        volScalarField& particleDragCoeff;
+        volVectorField& particleForceExplicit;
+    };
+
+    TypeName("demCloud");
+
+    explicit demCloud(const IOobject& io) : regIOobject(io) {}
+    virtual ~demCloud() = default;
+
+    //- Construct the cloud of the mesh's dimension (2D or 3D)
+    static autoPtr<demCloud> New(const fluidFields& fields);
+
+    //- Advance the particles over one fluid step and update the coupling
+    //  fields (porosity and particle source)
+    virtual void evolve() = 0;
+
+    //- Map particles to porosity and source fields (also at start-up)
+    virtual void updateCouplingFields() = 0;
+
+    //- Number of particles present
+    virtual label size() const = 0;
+};
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif

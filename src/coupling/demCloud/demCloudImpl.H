@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::demCloudImpl<Dim>
+
+Description
+    demCloud for a DEM of dimension Dim (2: one-cell-thick meshes with the
+    empty direction along z; 3 otherwise).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurryDemCloudImpl_H
+#define slurryDemCloudImpl_H
+
+#include "demCloud.H"
+#include "dragModel.H"
+#include "porosityModel.H"
+#include "IOdictionary.H"
+#include "meshSearch.H"
+#include "foamVtkSeriesWriter.H"
+#include "DynamicList.H"
+
+#include "slurryDem/system/System.hpp"
+
+#include <memory>
+
+namespace Foam
+{
+namespace slurry
+{
+
+//- The DEM library (pure C++, outside namespace Foam)
+namespace dem = ::slurry::dem;
+
+template<int Dim>
+class demCloudImpl
+:
+    public demCloud
+{
+    using DemVec = dem::Vec<Dim>;
+
+    //- A particle that left through the outlet, waiting for a free spot
+    //  at the inlet
+    struct waitingParticle
+    {
+        label id;
+        point position;
+        vector velocity;
+        scalar radius;
+    };
+
+    const fvMesh& mesh_;
+    fluidFields fields_;
+
+    IOdictionary demDict_;
+    IOdictionary couplingDict_;
+
+    label nSubsteps_;
+    scalar porosityMin_;
+    word interpolationScheme_;
+    bool recycle_;
+    label inletPatch_;
+    scalar density_;
+    scalar apparentRadiusRatio_;
+    //- Linear law: collision time [s] giving the stiffness (0: not used)
+    scalar collisionTime_;
+
+    autoPtr<dragModel> drag_;
+    autoPtr<porosityModel> porosity_;
+    meshSearch search_;
+
+    //- 2D: the slab's mid-plane z of the particle centres
+    scalar zMid_;
+
+    std::unique_ptr<dem::System<Dim>> system_;
+
+    //- Cell of each particle, by id
+    DynamicList<label> cellOfId_;
+    //- Drag coefficient [kg/s] given to each particle for the last advance
+    DynamicList<scalar> KOfId_;
+    label nextId_;
+
+    // Counters of particles crossing open boundaries
+    label nLeft_;
+    label nRecycled_;
+    DynamicList<waitingParticle> waiting_;
+
+    //- Solid volume mapped at the last update [m3], and the particles'
+    scalar mappedVolume_;
+    scalar particleVolume_;
+    scalar clippedVolume_;
+    //- Relative momentum imbalance of the last exchange
+    scalar momentumImbalance_;
+
+    mutable vtk::seriesWriter series_;
+
+
+    // Private helpers
+
+        DemVec toDem(const vector& v) const;
+        vector toFoam(const DemVec& v) const;
+        point toFoamPoint(const DemVec& x) const;
+        void buildConfig(dem::SystemConfig<Dim>& config);
+        void addWalls(dem::SystemConfig<Dim>& config) const;
+        void addPeriodicity(dem::SystemConfig<Dim>& config) const;
+        void readParticles();
+        label locate(const point& x, label seed) const;
+        void handleParticlesOutsideMesh();
+        void reinjectWaiting();
+        void setFluidForces();
+        void writeVtk() const;
+
+public:
+
+    demCloudImpl(const fluidFields& fields);
+
+    void evolve();
+    void updateCouplingFields();
+    label size() const { return label(system_->size()); }
+
+    bool writeData(Ostream& os) const;
+    bool writeObject
+    (
+        IOstream::streamFormat fmt,
+        IOstream::versionNumber ver,
+        IOstream::compressionType cmp,
+        const bool valid
+    ) const;
+};
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif

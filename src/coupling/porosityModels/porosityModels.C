@@ -1,0 +1,214 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    The porosity mappings: centreCell, divided, diffusion.
+
+\*---------------------------------------------------------------------------*/
+
+#include "porosityModel.H"
+#include "addToRunTimeSelectionTable.H"
+#include "volFields.H"
+#include "fvcLaplacian.H"
+#include "zeroGradientFvPatchFields.H"
+#include "mathematicalConstants.H"
+
+namespace Foam
+{
+namespace slurry
+{
+    defineTypeNameAndDebug(porosityModel, 0);
+    defineRunTimeSelectionTable(porosityModel, dictionary);
+
+static scalar sphereVolume(scalar r)
+{
+    return 4.0/3.0*constant::mathematical::pi*r*r*r;
+}
+
+class centreCell : public porosityModel
+{
+public:
+    TypeName("centreCell");
+    centreCell(const dictionary&, const fvMesh& mesh) : porosityModel(mesh) {}
+
+    void solidVolume
+    (
+        const UList<point>&, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch&, scalarField& volume
+    ) const
+    {
+        volume = 0;
+        forAll(radii, i)
+        {
+            volume[cells[i]] += sphereVolume(radii[i]);
+        }
+    }
+};
+
+
+class divided : public porosityModel
+{
+    //- Sample points of the unit sphere (equal volume weights)
+    List<vector> offsets_;
+
+public:
+    TypeName("divided");
+
+    divided(const dictionary&, const fvMesh& mesh)
+    :
+        porosityModel(mesh)
+    {
+        const label n = 5;
+        DynamicList<vector> pts;
+        for (label i = 0; i < n; ++i)
+        for (label j = 0; j < n; ++j)
+        for (label k = 0; k < n; ++k)
+        {
+            const vector x
+            (
+                (2*i + 1 - n)/scalar(n), (2*j + 1 - n)/scalar(n),
+                (2*k + 1 - n)/scalar(n)
+            );
+            if (magSqr(x) <= 1) pts.append(x);
+        }
+        offsets_.transfer(pts);
+    }
+
+    void solidVolume
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume
+    ) const
+    {
+        volume = 0;
+        // In 2D the points are projected into the plane (the mesh is one
+        // cell thick): the sphere's volume is still split exactly
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        forAll(radii, i)
+        {
+            const scalar w = sphereVolume(radii[i])/offsets_.size();
+            for (const vector& o : offsets_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                label c = search.findCell(x, cells[i], false);
+                // Points beyond walls or patches stay with the centre cell
+                volume[c >= 0 ? c : cells[i]] += w;
+            }
+        }
+    }
+};
+
+
+class diffusion : public porosityModel
+{
+    scalar bandwidth_;
+
+public:
+    TypeName("diffusion");
+
+    diffusion(const dictionary& dict, const fvMesh& mesh)
+    :
+        porosityModel(mesh),
+        bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2))
+    {
+        if (bandwidth_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "bandwidth " << bandwidth_ << " must be > 0 (smoothing"
+                << " length in particle diameters)" << exit(FatalIOError);
+        }
+    }
+
+    void solidVolume
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume
+    ) const
+    {
+        centreCell(dictionary::null, mesh_)
+            .solidVolume(centres, radii, cells, search, volume);
+        if (radii.empty()) return;
+
+        // Diffuse the solid fraction for a time T with D = 1, so that the
+        // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
+        // with zero-flux walls: conservative to round-off.
+        const scalar d = 2*gAverage(scalarField(radii));
+        const scalar T = 0.5*sqr(bandwidth_*d);
+        volScalarField phi
+        (
+            IOobject("solidFraction", mesh_.time().timeName(), mesh_),
+            mesh_, dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        phi.primitiveFieldRef() = volume/mesh_.V();
+        phi.correctBoundaryConditions();
+
+        // Stable step: dt sum_f(|S_f|/delta_f) <= V for every cell
+        scalarField coeffSum(mesh_.nCells(), Zero);
+        const surfaceScalarField& dc = mesh_.deltaCoeffs();
+        const surfaceScalarField& magSf = mesh_.magSf();
+        forAll(mesh_.owner(), f)
+        {
+            coeffSum[mesh_.owner()[f]] += dc[f]*magSf[f];
+            coeffSum[mesh_.neighbour()[f]] += dc[f]*magSf[f];
+        }
+        forAll(mesh_.boundary(), patchi)
+        {
+            const fvPatch& pp = mesh_.boundary()[patchi];
+            if (!pp.coupled()) continue;
+            forAll(pp, i)
+            {
+                coeffSum[pp.faceCells()[i]] +=
+                    dc.boundaryField()[patchi][i]*magSf.boundaryField()[patchi][i];
+            }
+        }
+        const scalar dtStable = 0.5*gMin(mesh_.V().field()/coeffSum);
+        const label nSteps = max(1, label(std::ceil(T/dtStable)));
+        const dimensionedScalar dt("dt", dimArea, T/nSteps);
+        for (label s = 0; s < nSteps; ++s)
+        {
+            phi.primitiveFieldRef() += dt.value()*fvc::laplacian(phi)().primitiveField();
+            phi.correctBoundaryConditions();
+        }
+        volume = phi.primitiveField()*mesh_.V();
+    }
+};
+
+    defineTypeNameAndDebug(centreCell, 0);
+    addToRunTimeSelectionTable(porosityModel, centreCell, dictionary);
+    defineTypeNameAndDebug(divided, 0);
+    addToRunTimeSelectionTable(porosityModel, divided, dictionary);
+    defineTypeNameAndDebug(diffusion, 0);
+    addToRunTimeSelectionTable(porosityModel, diffusion, dictionary);
+}
+}
+
+
+Foam::autoPtr<Foam::slurry::porosityModel>
+Foam::slurry::porosityModel::New
+(
+    const dictionary& couplingDict, const fvMesh& mesh
+)
+{
+    const word modelType
+    (
+        couplingDict.getOrDefault<word>("porosityModel", "divided")
+    );
+    Info<< "Selecting porosityModel " << modelType << endl;
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Unknown porosityModel " << modelType << nl << nl
+            << "Valid porosityModels :" << nl
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+    return cstrIter()(couplingDict.optionalSubDict(modelType + "Coeffs"), mesh);
+}
