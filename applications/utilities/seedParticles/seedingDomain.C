@@ -322,6 +322,19 @@ Foam::seeding::seedingDomain::seedingDomain
 
     readRegion(seedDict);
     classifyPatches();
+
+    // A box shorter than the period: a sphere straddling the cyclic patch
+    // would put solid outside the region (its image), so hold both sides
+    for (const vector& shift : imageShifts_)
+    {
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (mag(shift[d]) > SMALL*mag(shift) && (holdLow_[d] || holdHigh_[d]))
+            {
+                holdLow_[d] = holdHigh_[d] = true;
+            }
+        }
+    }
     regionVolume_ = volumeInRegion();
 
     if (regionVolume_ <= 0)

@@ -21,7 +21,11 @@ p.add_argument("--tol", type=float, default=1.0, help="cv tolerance, %% of cv")
 p.add_argument("--dmin", type=float, help="smallest allowed diameter")
 p.add_argument("--dmax", type=float, help="largest allowed diameter")
 p.add_argument("--periodic", action="store_true", help="x-periodic channel")
+p.add_argument("--xmin", type=float, default=-math.inf, help="region box")
+p.add_argument("--xmax", type=float, default=math.inf, help="region box")
 a = p.parse_args()
+# The region: the box clipped to the channel
+x0, x1 = max(a.xmin, 0.0), min(a.xmax, a.L)
 
 text = open(a.file).read()
 failures = []
@@ -71,10 +75,10 @@ check([int(i) for i in ids] == list(range(n)), "ids are not 0..N-1")
 check(all(o == (0.0, 0.0, 0.0) for o in omega), "angularVelocity not zero")
 
 # Concentration, slab convention, and the 2D area fraction
-V = a.L * a.W * a.depth
+V = (x1 - x0) * a.W * a.depth
 solid = sum(4.0 / 3.0 * math.pi * r**3 for r in rad)
 cv = solid / V
-area = sum(math.pi * r * r for r in rad) / (a.L * a.W)
+area = sum(math.pi * r * r for r in rad) / ((x1 - x0) * a.W)
 err = 100.0 * (cv - a.cv) / a.cv
 print("particles %d, cv %.6f (requested %.6f, error %+.3f%%, tolerance %g%%),"
       " 2D area fraction %.6f, solid volume %.6g m3"
@@ -97,11 +101,11 @@ worstWall = math.inf
 for (x, y, z), r in zip(pos, rad):
     worstWall = min(worstWall, (y - r) / r, (a.W - y - r) / r)
     check(abs(z - 0.5 * a.depth) <= eps * a.depth, "centre off the mid-plane z %.17g" % z)
-    if a.periodic:
+    if a.periodic and (x0, x1) == (0.0, a.L):
         check(0 <= x <= a.L, "centre x %.17g outside [0, L]" % x)
     else:
-        check(x - r >= -eps * r and x + r <= a.L + eps * r,
-              "sphere at x %.17g crosses inlet/outlet" % x)
+        check(x - r >= x0 - eps * r and x + r <= x1 + eps * r,
+              "sphere at x %.17g crosses the region's or the mesh's end" % x)
 if pos:
     print("smallest wall gap %.3g radii" % worstWall)
 check(worstWall >= -eps, "a sphere overlaps a wall (gap %.3g radii)" % worstWall)
