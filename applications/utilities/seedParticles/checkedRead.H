@@ -56,7 +56,7 @@ inline scalar checkRange
     {
         FatalIOErrorInFunction(dict)
             << "keyword '" << key << "' in " << dict.name() << ": "
-            << value << " is outside the valid range " << range.text()
+            << value << " is outside the valid range " << range.text().c_str()
             << exit(FatalIOError);
     }
     return value;
@@ -75,7 +75,7 @@ inline scalar getInRange
     {
         FatalIOErrorInFunction(dict)
             << "mandatory keyword '" << key << "' missing in " << dict.name()
-            << " (valid range " << range.text() << ")"
+            << " (valid range " << range.text().c_str() << ")"
             << exit(FatalIOError);
     }
     return checkRange(dict, key, dict.get<scalar>(key), range);

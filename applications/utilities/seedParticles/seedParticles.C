@@ -242,7 +242,7 @@ int main(int argc, char *argv[])
     }
 
     Info<< nl << "Seeding " << n << " particles, diameter "
-        << diameters.description() << ", seed " << seed << nl << endl;
+        << diameters.description().c_str() << ", seed " << seed << nl << endl;
 
     // Random sequential insertion
 
