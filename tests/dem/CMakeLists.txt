@@ -11,6 +11,7 @@ add_executable(demUnitTests
     testFriction.cpp
     testNeighbourSearch.cpp
     testImmersedImpact.cpp
+    testCouplingApi.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the coupling relies on: the time-step guard, the semi-implicit
+// drag and its momentum bookkeeping, add/remove counts, periodic wrap,
+// diagnostics, NaN reporting, and bitwise restart.
+
+#include "TestHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace slurry::dem;
+using namespace slurry::dem::test;
+
+namespace {
+
+template<class DimConstant>
+class CouplingApi : public ::testing::Test {};
+TYPED_TEST_SUITE(CouplingApi, Dimensions);
+
+constexpr double a = 3.0e-4, density = 2650.0;
+
+// A small frictional pile settling on a floor: contacts, rebuilds, history.
+template<int Dim>
+System<Dim> settlingPile(int count, unsigned seed)
+{
+    SystemConfig<Dim> config;
+    config.gravity = -9.81*unit<Dim>(1);
+    config.contact.normalModel = NormalModel::hertz;
+    config.contact.frictionCoefficient = 0.5;
+    config.contact.restitution = 0.3;
+    config.walls.push_back(Wall<Dim>::plane(Vec<Dim>::Zero(), unit<Dim>(1)));
+    config.boxLower = Vec<Dim>::Constant(-10.0*a);
+    config.boxUpper = Vec<Dim>::Constant(10.0*a);
+    config.boxUpper[1] = 60.0*a;
+    config.periodic[0] = true;
+    System<Dim> system(config);
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> jitter(-0.1*a, 0.1*a);
+    for (int i = 0; i < count; ++i)
+    {
+        Vec<Dim> x = Vec<Dim>::Zero();
+        // Touching columns on the floor, shaken sideways: lasting contacts
+        // that slip, so tangential history builds up.
+        x[0] = -9.0*a + 2.4*a*(i % 8);
+        x[1] = 1.0*a + 2.0*a*(i / 8);
+        if (Dim == 3) x[Dim - 1] = jitter(random);
+        const Vec<Dim> v = -0.05*unit<Dim>(1) + 100.0*jitter(random)*unit<Dim>(0);
+        system.addParticle(i, x, v, a*(1.0 - 0.1*std::abs(jitter(random))/a), a, density);
+    }
+    return system;
+}
+
+} // namespace
+
+TYPED_TEST(CouplingApi, timeStepGuardRefusesUnstableContactStep)
+{
+    constexpr int Dim = TypeParam::value;
+    System<Dim> system = settlingPile<Dim>(8, 1u);
+    const TimeStepLimit limit = system.criticalTimeStep();
+    EXPECT_EQ(limit.mechanism, "Hertz contact");
+    const auto before = system.positions();
+    try
+    {
+        system.advance(3.0*limit.criticalStep, 1);
+        FAIL() << "an unstable step was accepted";
+    }
+    catch (const UnstableTimeStep& refused)
+    {
+        EXPECT_DOUBLE_EQ(refused.requestedStep(), 3.0*limit.criticalStep);
+        EXPECT_DOUBLE_EQ(refused.criticalStep(), limit.criticalStep);
+        EXPECT_NE(std::string(refused.what()).find("Hertz contact"), std::string::npos);
+    }
+    EXPECT_EQ(system.positions(), before); // nothing moved
+    EXPECT_NO_THROW(system.advance(3.0*limit.criticalStep, 4));
+}
+
+TYPED_TEST(CouplingApi, timeStepGuardNamesLubricationWhenItIsStiffest)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.contact.lubrication = true;
+    config.contact.roughnessRatio = 1.0e-7; // absurdly smooth: huge damping
+    config.fluidViscosity = 1.0e-3;
+    System<Dim> system(config);
+    system.addParticle(1, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, 1.1*a, density);
+    const TimeStepLimit limit = system.criticalTimeStep();
+    // dt < 2 m / c with c = 6 pi mu a^2 / h_rough, halved (guard default).
+    const double m = density*sphereVolume(a);
+    EXPECT_NEAR(limit.criticalStep, 0.5*2.0*m/(6.0*pi*1.0e-3*a*a/(1.0e-7*a)), 1e-12*limit.criticalStep);
+    EXPECT_NE(limit.mechanism.find("lubrication"), std::string::npos);
+    EXPECT_THROW(system.advance(2.0*limit.criticalStep, 1), UnstableTimeStep);
+}
+
+TYPED_TEST(CouplingApi, semiImplicitDragIsStableForStepsMuchLongerThanResponseTime)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.gravity = -9.81*unit<Dim>(1);
+    config.buoyancy = true;
+    System<Dim> system(config);
+    system.addParticle(1, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, a, density);
+    const double m = system.particleMass(0);
+    const double responseTime = 1.0e-8;
+    const double K = m/responseTime;
+    const Vec<Dim> fluid = 0.01*unit<Dim>(0);
+    const Vec<Dim> pressureForce = 1.0e-9*unit<Dim>(0);
+    system.setFluidForce(0, K, fluid, pressureForce);
+    const double dt = 100.0*responseTime; // explicit Euler would blow up
+    const Vec<Dim> weight = (m - 1000.0*system.particleVolume(0))*config.gravity;
+    const Vec<Dim> terminal = fluid + (weight + pressureForce)/K;
+    for (int n = 0; n < 20; ++n)
+    {
+        const Vec<Dim> v0 = system.velocities()[0];
+        system.advance(dt, 1);
+        // Momentum bookkeeping is exact: m dv = (weight + other) dt + drag dt.
+        const Vec<Dim> impulse = (weight + pressureForce + system.averageDragForce(0))*dt;
+        EXPECT_NEAR((m*(system.velocities()[0] - v0) - impulse).norm(), 0.0, 1e-12*m*terminal.norm());
+    }
+    // Terminal velocity u_f + F/K, relative 1e-10.
+    EXPECT_NEAR((system.velocities()[0] - terminal).norm(), 0.0, 1e-10*terminal.norm());
+    // The drag then balances the other forces.
+    EXPECT_NEAR((system.averageDragForce(0) + weight + pressureForce).norm(), 0.0,
+                1e-8*weight.norm());
+}
+
+TYPED_TEST(CouplingApi, dragRelaxationMatchesExactSolutionWithinSubsteps)
+{
+    // dv/dt = (u_f - v)/tau: v(t) = u_f (1 - exp(-t/tau)), to 1e-12.
+    constexpr int Dim = TypeParam::value;
+    System<Dim> system{SystemConfig<Dim>{}};
+    system.addParticle(1, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, a, density);
+    const double tau = 1.0e-6;
+    system.setFluidForce(0, system.particleMass(0)/tau, unit<Dim>(0), Vec<Dim>::Zero());
+    system.advance(2.0e-6, 10);
+    EXPECT_NEAR(system.velocities()[0].x(), 1.0 - std::exp(-2.0), 1e-12);
+}
+
+TYPED_TEST(CouplingApi, addAndRemoveGiveExactCounts)
+{
+    constexpr int Dim = TypeParam::value;
+    System<Dim> system = settlingPile<Dim>(20, 2u);
+    EXPECT_EQ(system.size(), 20u);
+    system.advance(1.0e-6, 10);
+    EXPECT_EQ(system.removeParticles({2, 5, 5, 7}), 3u);
+    EXPECT_EQ(system.size(), 17u);
+    EXPECT_EQ(system.removeParticlesById({0, 1, 999}), 2u);
+    EXPECT_EQ(system.size(), 15u);
+    EXPECT_EQ(system.indexOf(0), system.size());
+    EXPECT_THROW(system.removeParticles({15}), std::out_of_range);
+    system.addParticle(100, 30.0*a*unit<Dim>(1), Vec<Dim>::Zero(), a, a, density);
+    EXPECT_EQ(system.size(), 16u);
+    EXPECT_NO_THROW(system.advance(1.0e-6, 10));
+    EXPECT_LT(system.indexOf(100), system.size());
+}
+
+TYPED_TEST(CouplingApi, particlesLeavingThePeriodicBoxWrap)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.boxLower = Vec<Dim>::Zero();
+    config.boxUpper = Vec<Dim>::Constant(20.0*a);
+    config.periodic[0] = true;
+    System<Dim> system(config);
+    system.addParticle(1, 19.5*a*unit<Dim>(0) + a*unit<Dim>(1), unit<Dim>(0), a, a, density);
+    system.advance(1.0e-3, 1000); // moves 1 mm = 3.3 a: crosses the seam
+    const double x = system.positions()[0].x();
+    EXPECT_GE(x, 0.0);
+    EXPECT_LT(x, 20.0*a);
+    EXPECT_NEAR(x, 19.5*a + 1.0e-3 - 20.0*a, 1e-12);
+}
+
+TYPED_TEST(CouplingApi, collisionAcrossPeriodicSeamConservesMomentum)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.boxLower = Vec<Dim>::Zero();
+    config.boxUpper = Vec<Dim>::Constant(20.0*a);
+    config.periodic[0] = true;
+    config.contact.restitution = 0.5;
+    System<Dim> system(config);
+    const Vec<Dim> y = 10.0*a*unit<Dim>(1);
+    system.addParticle(1, y + 0.5*a*unit<Dim>(0), -0.1*unit<Dim>(0), a, a, density);
+    system.addParticle(2, y + 18.0*a*unit<Dim>(0), 0.1*unit<Dim>(0), a, a, density);
+    const double before = system.kineticEnergy();
+    system.advance(1.0e-2, 100000); // t_c / 120 per step
+    EXPECT_NEAR(system.momentum().norm(), 0.0, 1e-15);
+    // They met across the seam and lost energy: e = 0.5 -> E/E0 = 0.25
+    // (within 5e-3: the dashpot's first-order step error at t_c/120).
+    EXPECT_NEAR(system.kineticEnergy()/before, 0.25, 5e-3);
+}
+
+TYPED_TEST(CouplingApi, contactDiagnosticsCountOverlaps)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.walls.push_back(Wall<Dim>::plane(Vec<Dim>::Zero(), unit<Dim>(1)));
+    System<Dim> system(config);
+    // A row of three touching spheres, the first also touching the floor.
+    for (int i = 0; i < 3; ++i)
+        system.addParticle(i, (1.99*a*i)*unit<Dim>(0) + (i == 0 ? 0.99 : 3.0)*a*unit<Dim>(1),
+                           Vec<Dim>::Zero(), a, a, density);
+    system.setPosition(1, 1.9*a*unit<Dim>(0) + 0.99*a*unit<Dim>(1) + 0.5*a*unit<Dim>(1));
+    system.advance(1.0e-9, 1);
+    const ContactCounts counts = system.contactCounts();
+    const std::vector<int> perParticle = system.contactsPerParticle();
+    int total = 0;
+    for (int c : perParticle) total += c;
+    EXPECT_EQ(std::size_t(total), 2*counts.particleParticle + counts.particleWall);
+    EXPECT_EQ(counts.particleWall, 1u);
+    EXPECT_EQ(counts.particleParticle, 1u);
+}
+
+TYPED_TEST(CouplingApi, nonFiniteStateNamesParticle)
+{
+    constexpr int Dim = TypeParam::value;
+    System<Dim> system{SystemConfig<Dim>{}};
+    system.addParticle(41, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, a, density);
+    system.addParticle(42, 5.0*a*unit<Dim>(0), Vec<Dim>::Zero(), a, a, density);
+    EXPECT_NO_THROW(system.checkFinite());
+    system.setVelocity(1, Vec<Dim>::Constant(std::nan("")));
+    try
+    {
+        system.checkFinite();
+        FAIL() << "NaN not reported";
+    }
+    catch (const NonFiniteState& error)
+    {
+        EXPECT_NE(std::string(error.what()).find("id 42"), std::string::npos) << error.what();
+    }
+}
+
+TYPED_TEST(CouplingApi, restartFromExportedStateIsBitwiseIdentical)
+{
+    constexpr int Dim = TypeParam::value;
+    const double dt = 1.0e-7;
+    System<Dim> reference = settlingPile<Dim>(48, 3u);
+    reference.advance(3000*dt, 3000); // settling: lasting contacts
+    const SystemState<Dim> state = reference.exportState();
+    EXPECT_GT(state.contacts.size(), 0u);
+    reference.advance(2000*dt, 2000);
+
+    System<Dim> restarted = settlingPile<Dim>(1, 9u); // same config, other particles
+    restarted.importState(state);
+    restarted.advance(2000*dt, 2000);
+    ASSERT_EQ(restarted.size(), reference.size());
+    EXPECT_EQ(restarted.ids(), reference.ids());
+    EXPECT_EQ(restarted.positions(), reference.positions());   // bitwise
+    EXPECT_EQ(restarted.velocities(), reference.velocities());
+    EXPECT_EQ(restarted.angularVelocities(), reference.angularVelocities());
+}
