@@ -26,3 +26,20 @@ slurry_case_test(poiseuille_reference_mesh_n2   poiseuille/run -n 2  -p 100  -d 
 # momentum exchange and solid volume checked every step
 slurry_case_test(settling_single_particle       settling/run -n 3 -t 3)
 slurry_case_test(settling_cells_as_small_as_particle settling/run -n 50 -t 0)
+
+# Throughflow: exact particle counts every step, outflow removed or recycled
+slurry_case_test(throughflow_outflow_removed    throughflow/run -r false)
+slurry_case_test(throughflow_outflow_recycled   throughflow/run -r true)
+
+# seedParticles: cv, overlaps, walls, reproducibility, refusal (tutorials/channel2mm mesh)
+slurry_case_test(seed_channel2mm_cv014           seedParticles/run -c 0.14)
+slurry_case_test(seed_channel2mm_cv028           seedParticles/run -c 0.28)
+slurry_case_test(seed_channel2mm_cv028_periodic  seedParticles/run -c 0.28 -p)
+slurry_case_test(seed_channel2mm_uniform         seedParticles/run -c 0.28 -d uniform)
+slurry_case_test(seed_channel2mm_normal          seedParticles/run -c 0.28 -d normal)
+slurry_case_test(seed_channel2mm_region          seedParticles/run -c 0.28 -d uniform -r "0.1 0.2")
+slurry_case_test(seed_channel2mm_region_periodic seedParticles/run -c 0.2 -p -r "-1 0.05")
+slurry_case_test(seed_reproducible               seedParticles/reproducible)
+slurry_case_test(seed_impossible_cv07            seedParticles/impossible -c 0.7)
+slurry_case_test(seed_jammed_cv034               seedParticles/impossible -c 0.34 -m "insertion jammed")
+slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)

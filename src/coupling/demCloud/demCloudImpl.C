@@ -75,62 +75,97 @@ void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) c
     {
         if (!isA<wallPolyPatch>(pp) || pp.empty()) continue;
 
-        // A flat patch becomes one wall (no double contacts at face joints)
+        if (Dim == 2)
+        {
+            // Faces on one line become one segment (a contact at a joint of
+            // two segments would otherwise be counted twice)
+            struct line { vector n; scalar offset, smin, smax, length; };
+            DynamicList<line> lines;
+            bool merged = true;
+            forAll(pp, facei)
+            {
+                const vector n = pp.faceNormals()[facei];
+                const vector t(-n.y(), n.x(), 0);
+                const point c = pp.faceCentres()[facei];
+                scalar smin = GREAT, smax = -GREAT;
+                for (const label pi : pp[facei])
+                {
+                    smin = min(smin, pts[pi] & t);
+                    smax = max(smax, pts[pi] & t);
+                }
+                label k = -1;
+                forAll(lines, j)
+                {
+                    if (mag(lines[j].n - n) < 1e-8
+                     && mag(lines[j].offset - (c & n)) < 1e-9*(smax - smin)) k = j;
+                }
+                if (k < 0)
+                {
+                    lines.append({n, c & n, smin, smax, smax - smin});
+                }
+                else
+                {
+                    lines[k].smin = min(lines[k].smin, smin);
+                    lines[k].smax = max(lines[k].smax, smax);
+                    lines[k].length += smax - smin;
+                }
+            }
+            for (const line& l : lines)
+            {
+                merged = merged && mag(l.smax - l.smin - l.length) < 1e-9*l.length;
+            }
+            if (merged)
+            {
+                for (const line& l : lines)
+                {
+                    const vector t(-l.n.y(), l.n.x(), 0);
+                    const point o = l.offset*l.n;
+                    config.walls.push_back(dem::Wall<Dim>::segment
+                    (
+                        toDem(o + l.smin*t), toDem(o + l.smax*t)
+                    ));
+                }
+                continue;
+            }
+        }
+
+        // A flat patch becomes one plane (3D)
         const vectorField& nf = pp.faceNormals();
         bool flat = true;
         for (const vector& n : nf)
         {
             flat = flat && mag(n - nf[0]) < 1e-8;
         }
-        if (flat && Dim == 2)
-        {
-            // Extent of the patch along its in-plane tangent
-            const vector n = nf[0];
-            const vector t(-n.y(), n.x(), 0);
-            scalar smin = GREAT, smax = -GREAT;
-            point p0 = pp.localPoints()[0];
-            for (const point& p : pp.localPoints())
-            {
-                smin = min(smin, (p - p0) & t);
-                smax = max(smax, (p - p0) & t);
-            }
-            config.walls.push_back(dem::Wall<Dim>::segment
-            (
-                toDem(p0 + smin*t), toDem(p0 + smax*t)
-            ));
-        }
-        else if (flat)
+        if (flat && Dim == 3)
         {
             config.walls.push_back(dem::Wall<Dim>::plane
             (
                 toDem(pp.faceCentres()[0]), toDem(nf[0])
             ));
+            continue;
         }
-        else
+        for (const face& f : pp)
         {
-            for (const face& f : pp)
+            if (Dim == 2)
             {
-                if (Dim == 2)
+                // The face's edge in the plane: its two lowest-z points
+                labelList order(f.size());
+                scalarField z(f.size());
+                forAll(f, i) z[i] = pts[f[i]].z();
+                sortedOrder(z, order);
+                config.walls.push_back(dem::Wall<Dim>::segment
+                (
+                    toDem(pts[f[order[0]]]), toDem(pts[f[order[1]]])
+                ));
+            }
+            else
+            {
+                for (label i = 1; i + 1 < f.size(); ++i)
                 {
-                    // The face's edge in the plane: its two lowest-z points
-                    labelList order(f.size());
-                    scalarField z(f.size());
-                    forAll(f, i) z[i] = pts[f[i]].z();
-                    sortedOrder(z, order);
-                    config.walls.push_back(dem::Wall<Dim>::segment
+                    config.walls.push_back(dem::Wall<Dim>::triangle
                     (
-                        toDem(pts[f[order[0]]]), toDem(pts[f[order[1]]])
+                        toDem(pts[f[0]]), toDem(pts[f[i]]), toDem(pts[f[i + 1]])
                     ));
-                }
-                else
-                {
-                    for (label i = 1; i + 1 < f.size(); ++i)
-                    {
-                        config.walls.push_back(dem::Wall<Dim>::triangle
-                        (
-                            toDem(pts[f[0]]), toDem(pts[f[i]]), toDem(pts[f[i + 1]])
-                        ));
-                    }
                 }
             }
         }

@@ -87,8 +87,25 @@ public:
         // cell thick): the sphere's volume is still split exactly
         const bool twoD = mesh_.nSolutionD() == 2;
         const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        const vectorField& Sf = mesh_.faceAreas();
+        const vectorField& Cf = mesh_.faceCentres();
+        const labelList& own = mesh_.faceOwner();
         forAll(radii, i)
         {
+            // A sphere inside its cell (the common case) needs no sampling;
+            // the empty direction's faces are no boundary to a 2D particle
+            bool inside = true;
+            for (const label f : mesh_.cells()[cells[i]])
+            {
+                const vector n = (own[f] == cells[i] ? 1 : -1)*Sf[f]/mag(Sf[f]);
+                if (twoD && mag(n[emptyDir]) > 0.5) continue;
+                inside = inside && ((Cf[f] - centres[i]) & n) >= radii[i];
+            }
+            if (inside)
+            {
+                volume[cells[i]] += sphereVolume(radii[i]);
+                continue;
+            }
             const scalar w = sphereVolume(radii[i])/offsets_.size();
             for (const vector& o : offsets_)
             {
