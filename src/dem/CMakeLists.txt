@@ -28,8 +28,10 @@ target_include_directories(slurryDem PUBLIC
 target_link_libraries(slurryDem PUBLIC Eigen3::Eigen)
 target_compile_features(slurryDem PUBLIC cxx_std_17)
 set_target_properties(slurryDem PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# -fno-math-errno: sqrt becomes one instruction (errno is never read).
 target_compile_options(slurryDem PRIVATE
     $<$<CONFIG:Release>:-O3>
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 if(SLURRYDEM_NATIVE)
     target_compile_options(slurryDem PRIVATE -march=native)

@@ -51,8 +51,11 @@ HertzNormal makeHertzNormal(const ContactSettings& s)
     if (!(s.youngModulus > 0.0)) throw std::invalid_argument("youngModulus must be > 0");
     if (!(s.poissonRatio > -1.0 && s.poissonRatio < 0.5))
         throw std::invalid_argument("poissonRatio must lie in (-1, 0.5)");
-    return {effectiveModulus(s), effectiveShearModulus(s),
-            dampingFactorFromRestitution(s.restitution)};
+    const double beta = dampingFactorFromRestitution(s.restitution);
+    const double twoSqrtFiveSixths = 2.0*std::sqrt(5.0/6.0);
+    const double E = effectiveModulus(s), G = effectiveShearModulus(s);
+    return {E, G, beta, twoSqrtFiveSixths*beta*std::sqrt(2.0*E),
+            twoSqrtFiveSixths*beta*std::sqrt(8.0*G)};
 }
 
 ApparentRadiusLubrication makeLubrication(const ContactSettings& s, double viscosity)

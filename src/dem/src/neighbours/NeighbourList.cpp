@@ -298,22 +298,6 @@ void NeighbourList<Dim>::transferHistory(const NeighbourList& previous,
 }
 
 template<int Dim>
-bool NeighbourList<Dim>::needsRebuild(const std::vector<Vec<Dim>>& positions,
-                                      const PeriodicBox<Dim>& box, double skin) const
-{
-    if (referencePosition.size() != positions.size()) return true;
-    const double limit2 = 0.25*skin*skin;
-    const bool periodic = box.anyPeriodic();
-    for (std::size_t i = 0; i < positions.size(); ++i)
-    {
-        Vec<Dim> moved = positions[i] - referencePosition[i];
-        if (periodic) moved = box.minimumImage(moved);
-        if (moved.squaredNorm() > limit2) return true;
-    }
-    return false;
-}
-
-template<int Dim>
 std::size_t NeighbourList<Dim>::bytes() const
 {
     std::size_t total = 0;

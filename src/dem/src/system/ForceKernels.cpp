@@ -51,8 +51,11 @@ private:
         {
             const Index begin = list.pairStart[i], end = list.pairStart[i + 1];
             if (begin == end) continue;
-            const Vec<Dim> xi = x[i];
-            const double ai = radius[i], reachI = reach[i];
+            // Particle i's data in locals: the stores to particle j's force
+            // could otherwise alias them and force reloads.
+            const Vec<Dim> xi = x[i], vi = v[i];
+            const Spin<Dim> omegaI = omega[i];
+            const double ai = radius[i], reachI = reach[i], inverseMassI = inverseMass[i];
             Vec<Dim> forceI = Vec<Dim>::Zero();
             Spin<Dim> torqueI = SpinTraits<Dim>::zero();
             for (Index k = begin; k < end; ++k)
@@ -70,12 +73,16 @@ private:
                 const double aj = radius[j];
                 const double distance = std::sqrt(distance2);
                 ContactState<Dim> c;
-                c.normal = d/distance;
+                c.normal = d*(1.0/distance);
                 c.gap = distance - ai - aj;
-                c.relativeVelocity = v[i] - v[j]
-                    - spinCross(omega[i], ai*c.normal) - spinCross(omega[j], aj*c.normal);
-                c.effectiveMass = 1.0/(inverseMass[i] + inverseMass[j]);
-                c.effectiveRadius = ai*aj/(ai + aj);
+                c.relativeVelocity = vi - v[j]
+                    - spinCross(omegaI, ai*c.normal) - spinCross(omega[j], aj*c.normal);
+                // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
+                const double inverseMassSum = inverseMassI + inverseMass[j];
+                const double radiusSum = ai + aj;
+                const double both = 1.0/(inverseMassSum*radiusSum);
+                c.effectiveMass = radiusSum*both;
+                c.effectiveRadius = ai*aj*inverseMassSum*both;
                 c.roughnessGap = 0.5*context.roughnessRatio*(ai + aj);
                 const ContactForce<Dim> f = law_(c, context.dt, history[k]);
                 forceI += f.total;

@@ -228,84 +228,84 @@ void System<Dim>::rebuild()
 }
 
 template<int Dim>
+typename System<Dim>::Vector System<Dim>::bodyForce(std::size_t i) const
+{
+    // Weight less the displaced fluid's (buoyancy off: fluid density 0).
+    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
+    const double apparentMass = 1.0/particles_.inverseMass[i]
+                              - fluidDensity*sphereVolume(particles_.radius[i]);
+    return apparentMass*config_.gravity;
+}
+
+template<int Dim>
 void System<Dim>::computeForces(double dt)
 {
-    Particles<Dim>& p = particles_;
-    const std::size_t n = p.size();
-    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
-    const Vector g = config_.gravity;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < particles_.size(); ++i)
     {
-        // Weight less the displaced fluid's (buoyancy off: fluidDensity 0).
-        const double a = p.radius[i];
-        const double apparentMass = 1.0/p.inverseMass[i] - fluidDensity*sphereVolume(a);
-        p.force[i] = apparentMass*g;
-        p.torque[i] = SpinTraits<Dim>::zero();
+        particles_.force[i] = bodyForce(i);
+        particles_.torque[i] = SpinTraits<Dim>::zero();
     }
-    ForceContext<Dim> context{p, neighbours_, config_.walls, box_,
+    addContactForces(dt);
+}
+
+template<int Dim>
+void System<Dim>::addContactForces(double dt)
+{
+    ForceContext<Dim> context{particles_, neighbours_, config_.walls, box_,
                               config_.contact.roughnessRatio, dt};
     kernel_->addContactForces(context);
 }
 
 template<int Dim>
-void System<Dim>::kick(double h)
+double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces)
 {
+    // One pass per step over the particles (memory traffic dominates
+    // outside the contact loop): kick, drift, the skin check, and the
+    // reset of the forces to the body force for the next evaluation.
     Particles<Dim>& p = particles_;
     const std::size_t n = p.size();
-    if (p.hasFluidForces())
+    const bool fluid = p.hasFluidForces();
+    const bool periodic = box_.anyPeriodic();
+    const std::vector<Vector>& reference = neighbours_.referencePosition;
+    double moved2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
     {
-        for (std::size_t i = 0; i < n; ++i)
+        const double inverseMass = p.inverseMass[i];
+        if (fluid && p.dragCoefficient[i] > 0.0)
         {
-            // The external fluid force is held, so it is added here rather
-            // than stored with the contact forces.
-            const Vector acceleration = (p.force[i] + p.externalForce[i])*p.inverseMass[i];
-            const double rate = p.dragCoefficient[i]*p.inverseMass[i]; // 1 / response time
-            if (rate > 0.0)
-            {
-                // Exact solution of dv/dt = a + rate (u_f - v) over h.
-                const double relaxed = -std::expm1(-rate*h);
-                const Vector dv = acceleration*(relaxed/rate) + (p.fluidVelocity[i] - p.velocity[i])*relaxed;
-                p.dragImpulse[i] += (dv - acceleration*h)/p.inverseMass[i];
-                p.velocity[i] += dv;
-            }
-            else
-            {
-                p.velocity[i] += acceleration*h;
-            }
+            // Exact solution of dv/dt = a + rate (u_f - v) over the kick;
+            // the held external fluid force is added here, not stored.
+            const Vector acceleration = (p.force[i] + p.externalForce[i])*inverseMass;
+            const double rate = p.dragCoefficient[i]*inverseMass; // 1 / response time
+            const double relaxed = -std::expm1(-rate*kickTime);
+            const Vector dv = acceleration*(relaxed/rate)
+                            + (p.fluidVelocity[i] - p.velocity[i])*relaxed;
+            p.dragImpulse[i] += (dv - acceleration*kickTime)/inverseMass;
+            p.velocity[i] += dv;
+        }
+        else if (fluid)
+        {
+            p.velocity[i] += (p.force[i] + p.externalForce[i])*(inverseMass*kickTime);
+        }
+        else
+        {
+            p.velocity[i] += p.force[i]*(inverseMass*kickTime);
+        }
+        if (config_.rotation) p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*kickTime);
+        if (driftTime > 0.0)
+        {
+            p.position[i] += p.velocity[i]*driftTime;
+            Vector moved = p.position[i] - reference[i];
+            if (periodic) moved = box_.minimumImage(moved);
+            moved2 = std::max(moved2, moved.squaredNorm());
+        }
+        if (resetForces)
+        {
+            p.force[i] = bodyForce(i);
+            p.torque[i] = SpinTraits<Dim>::zero();
         }
     }
-    else
-    {
-        for (std::size_t i = 0; i < n; ++i) p.velocity[i] += p.force[i]*(p.inverseMass[i]*h);
-    }
-    if (config_.rotation)
-        for (std::size_t i = 0; i < n; ++i)
-            p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*h);
-}
-
-template<int Dim>
-void System<Dim>::drift(double dt)
-{
-    Particles<Dim>& p = particles_;
-    const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i) p.position[i] += p.velocity[i]*dt;
-}
-
-template<int Dim>
-void System<Dim>::step(double dt)
-{
-    if (!listValid_) rebuild();
-    if (!forcesValid_)
-    {
-        computeForces(0.0); // evaluate only: the history must not advance
-        forcesValid_ = true;
-    }
-    kick(0.5*dt);
-    drift(dt);
-    if (neighbours_.needsRebuild(particles_.position, box_, skin())) rebuild();
-    computeForces(dt);
-    kick(0.5*dt);
-    time_ += dt;
+    return moved2;
 }
 
 template<int Dim>
@@ -330,7 +330,26 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (dt > limit.criticalStep) throw UnstableTimeStep(dt, limit);
     if (particles_.hasFluidForces())
         std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
-    for (int s = 0; s < nSubsteps; ++s) step(dt);
+    if (!listValid_) rebuild();
+    if (!forcesValid_)
+    {
+        computeForces(0.0); // evaluate only: the history must not advance
+        forcesValid_ = true;
+    }
+    // Velocity Verlet with the closing half kick of one step merged into
+    // the opening half kick of the next; velocities are synchronised with
+    // positions again when advance returns.
+    const double rebuildDistance2 = 0.25*skin()*skin();
+    double moved2 = kickDrift(0.5*dt, dt, true);
+    for (int s = 0; s < nSubsteps; ++s)
+    {
+        // The rebuild re-sorts the body forces set by kickDrift with the rest.
+        if (moved2 > rebuildDistance2) rebuild();
+        addContactForces(dt);
+        time_ += dt;
+        if (s + 1 < nSubsteps) moved2 = kickDrift(dt, dt, true);
+        else kickDrift(0.5*dt, 0.0, false);
+    }
     dragTime_ = dtFluid;
     for (Vector& x : particles_.position) box_.wrap(x);
 }

@@ -52,20 +52,21 @@ struct HertzNormal
     double effectiveModulus;      // E* = E / (2 (1 - nu^2)) for one material
     double effectiveShearModulus; // G* = E / (4 (2 - nu)(1 + nu))
     double dampingFactor;         // beta from the restitution
+    // Constant parts of the dashpots, set by makeHertzNormal:
+    // 2 sqrt(5/6) beta sqrt(2 E*) and 2 sqrt(5/6) beta sqrt(8 G*).
+    double normalDampingScale;
+    double tangentialDampingScale;
 
     NormalResponse operator()(double overlap, double approachSpeed,
                               double effectiveMass, double effectiveRadius) const
     {
-        constexpr double twoSqrtFiveSixths = 1.8257418583505538; // 2 sqrt(5/6)
         const double contactRadius = std::sqrt(effectiveRadius*overlap); // sqrt(R* d)
         // sqrt(S m*) for both S_n and S_t share sqrt(sqrt(R* d) m*).
         const double root = std::sqrt(contactRadius*effectiveMass);
         const double sn = 2.0*effectiveModulus*contactRadius;
         const double st = 8.0*effectiveShearModulus*contactRadius;
-        const double dampingScale = twoSqrtFiveSixths*dampingFactor*root;
-        return {(2.0/3.0)*sn*overlap
-                    + dampingScale*std::sqrt(2.0*effectiveModulus)*approachSpeed,
-                st, dampingScale*std::sqrt(8.0*effectiveShearModulus)};
+        return {(2.0/3.0)*sn*overlap + normalDampingScale*root*approachSpeed,
+                st, tangentialDampingScale*root};
     }
 
     // Elastic Hertz collision time at impact speed v:

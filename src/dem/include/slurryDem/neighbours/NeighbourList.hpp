@@ -4,7 +4,7 @@
 // Particles are binned into cells at least one interaction reach plus skin
 // wide; the System re-sorts its arrays in cell order (locality) and the
 // list is rebuilt only when some particle has moved more than half the skin
-// since the last build. Pairs are stored once (j > i) in compressed rows,
+// since the last build (System checks it while drifting). Pairs are stored once (j > i) in compressed rows,
 // with the tangential history of each pair in a parallel flat array, and
 // history is carried over to the new list by particle index mapping.
 
@@ -45,10 +45,6 @@ public:
     // particle removed).
     void transferHistory(const NeighbourList& previous,
                          const std::vector<Index>& previousToCurrent);
-
-    // Displacement since the build that triggers a rebuild: half the skin.
-    bool needsRebuild(const std::vector<Vec<Dim>>& positions,
-                      const PeriodicBox<Dim>& box, double skin) const;
 
     std::size_t bytes() const;
 

@@ -145,10 +145,13 @@ private:
     double skin() const;
     const std::vector<double>& reachRadius() const;
     void rebuild();
+    Vector bodyForce(std::size_t i) const;
+    // Body force, then contacts (dt advances the tangential history).
     void computeForces(double dt);
-    void kick(double halfStep);
-    void drift(double dt);
-    void step(double dt);
+    void addContactForces(double dt);
+    // Kick by kickTime, drift by driftTime, optionally reset the forces to
+    // the body force; returns the largest squared move since the list build.
+    double kickDrift(double kickTime, double driftTime, bool resetForces);
     void ensureFluidArrays();
     void eraseMarked(const std::vector<char>& remove);
 };
