@@ -6,6 +6,8 @@
 //   demBenchmark            full tables (about a minute)
 //   demBenchmark --smoke    a second-long run that only checks it works
 //   demBenchmark --bed N    only the dense bed, N steps, one line per model
+//   demBenchmark --step     the time step of the bed (for the LIGGGHTS run)
+//   demBenchmark --hertz N  "<mean> <best> <grains>" for Hertz + history, N steps
 
 #include "DenseBed.hpp"
 
@@ -62,8 +64,9 @@ Measurement measure(int count, int perRow, const BedModel& model, int warmSteps,
 
 void printBed(const std::vector<BedModel>& models, int steps)
 {
-    std::printf("# dense 2D bed: 11000 grains, d = 0.6 mm, rho = 2650, 100 per row (60 mm wide),"
-                " gravity, hexagonal start; one core\n");
+    std::printf("# dense 2D bed: 10945 grains (110 rows), d = 0.6 mm, rho = 2650, 100 per row (60 mm wide),"
+                " gravity, hexagonal start; one core; dt = %.3g s (Hertz guard)\n",
+                benchmarkStep(denseBed(11000, 100, models.front())));
     std::printf("# %-32s %16s %16s %10s %12s %14s\n", "model", "particle-steps/s",
                 "(mean of run)", "B/particle", "steps/build", "contacts/grain");
     for (const BedModel& model : models)
@@ -111,6 +114,18 @@ int main(int argc, char** argv)
         std::printf("smoke: %zu grains, %.3g particle-steps/s, %.0f B/particle\n", m.particles,
                     m.particleStepsPerSecond, m.bytesPerParticle);
         return m.particleStepsPerSecond > 0.0 ? 0 : 1;
+    }
+    if (argc > 1 && std::strcmp(argv[1], "--step") == 0)
+    {
+        std::printf("%.9g\n", benchmarkStep(denseBed(11000, 100, hertzHistory)));
+        return 0;
+    }
+    if (argc > 2 && std::strcmp(argv[1], "--hertz") == 0)
+    {
+        const Measurement m = measure(11000, 100, hertzHistory, 1000, std::stoi(argv[2]));
+        std::printf("%.6g %.6g %zu\n", m.meanParticleStepsPerSecond, m.particleStepsPerSecond,
+                    m.particles);
+        return 0;
     }
     int steps = 5000;
     if (argc > 2 && std::strcmp(argv[1], "--bed") == 0) steps = std::stoi(argv[2]);
