@@ -12,6 +12,7 @@ add_executable(demUnitTests
     testNeighbourSearch.cpp
     testImmersedImpact.cpp
     testCouplingApi.cpp
+    testDragClosures.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -12,7 +12,10 @@ System<2> denseBed(int count, int perRow, const BedModel& model)
     const double d = grainDiameter, a = 0.5*d;
     const int rows = (count + perRow - 1)/perRow;
     const double width = perRow*d;
-    const double rowPitch = 0.5*std::sqrt(3.0)*d;
+    // Grains start pressed together by about the overlap their weight
+    // gives (1e-5 d), so every lattice contact is active from the first step.
+    const double pitch = (1.0 - 1.0e-5)*d;
+    const double rowPitch = 0.5*std::sqrt(3.0)*pitch;
 
     SystemConfig<2> config;
     config.gravity = Vec2(0.0, -9.81);
@@ -44,7 +47,7 @@ System<2> denseBed(int count, int perRow, const BedModel& model)
         const int inRow = shifted ? perRow - 1 : perRow;
         for (int k = 0; k < inRow && added < count; ++k)
         {
-            const Vec2 x((shifted ? d : a) + k*d, a + row*rowPitch);
+            const Vec2 x((shifted ? a + 0.5*pitch : a) + k*pitch, a + row*rowPitch);
             system.addParticle(added, x, Vec2::Zero(), a, apparent, grainDensity);
             ++added;
         }
