@@ -52,6 +52,17 @@ System<Dim> settlingPile(int count, unsigned seed)
     return system;
 }
 
+// Box of 20 radii, periodic along x only.
+template<int Dim>
+SystemConfig<Dim> periodicAlongX()
+{
+    SystemConfig<Dim> config;
+    config.boxLower = Vec<Dim>::Zero();
+    config.boxUpper = Vec<Dim>::Constant(20.0*a);
+    config.periodic[0] = true;
+    return config;
+}
+
 } // namespace
 
 TYPED_TEST(CouplingApi, timeStepGuardRefusesUnstableContactStep)
@@ -158,11 +169,7 @@ TYPED_TEST(CouplingApi, addAndRemoveGiveExactCounts)
 TYPED_TEST(CouplingApi, particlesLeavingThePeriodicBoxWrap)
 {
     constexpr int Dim = TypeParam::value;
-    SystemConfig<Dim> config;
-    config.boxLower = Vec<Dim>::Zero();
-    config.boxUpper = Vec<Dim>::Constant(20.0*a);
-    config.periodic[0] = true;
-    System<Dim> system(config);
+    System<Dim> system(periodicAlongX<Dim>());
     system.addParticle(1, 19.5*a*unit<Dim>(0) + a*unit<Dim>(1), unit<Dim>(0), a, a, density);
     system.advance(1.0e-3, 1000); // moves 1 mm = 3.3 a: crosses the seam
     const double x = system.positions()[0].x();
@@ -174,10 +181,7 @@ TYPED_TEST(CouplingApi, particlesLeavingThePeriodicBoxWrap)
 TYPED_TEST(CouplingApi, collisionAcrossPeriodicSeamConservesMomentum)
 {
     constexpr int Dim = TypeParam::value;
-    SystemConfig<Dim> config;
-    config.boxLower = Vec<Dim>::Zero();
-    config.boxUpper = Vec<Dim>::Constant(20.0*a);
-    config.periodic[0] = true;
+    SystemConfig<Dim> config = periodicAlongX<Dim>();
     config.contact.restitution = 0.5;
     System<Dim> system(config);
     const Vec<Dim> y = 10.0*a*unit<Dim>(1);
