@@ -82,17 +82,19 @@ void printBed(const std::vector<BedModel>& models, int steps)
 void printScaling(const BedModel& model)
 {
     std::printf("\n# O(N): %s, square-ish beds (mean of run)\n", model.name.c_str());
-    std::printf("# %10s %12s %16s %12s %10s %14s\n", "N", "steps", "particle-steps/s",
-                "ns/(p step)", "B/particle", "contacts/grain");
+    std::printf("# %10s %8s %16s %12s %14s %14s %10s\n", "N", "steps", "particle-steps/s",
+                "ns/(p step)", "contacts/grain", "ns/contact", "B/particle");
     for (int count : {1000, 10000, 100000, 1000000})
     {
-        int perRow = 100;
-        while (perRow*perRow < count) perRow *= 2;
+        int perRow = 20;
+        while (perRow*perRow < count) ++perRow;
         const int steps = count >= 1000000 ? 200 : (count >= 100000 ? 1000 : 3000);
         const Measurement m = measure(count, perRow, model, 200, steps);
-        std::printf("  %10zu %12d %16.4g %12.1f %10.0f %14.2f\n", m.particles, steps,
-                    m.meanParticleStepsPerSecond, 1e9/m.meanParticleStepsPerSecond,
-                    m.bytesPerParticle, m.contactsPerParticle);
+        // A contact is shared by two grains: contacts per grain-step = c/2.
+        const double nsPerStep = 1e9/m.meanParticleStepsPerSecond;
+        std::printf("  %10zu %8d %16.4g %12.1f %14.2f %14.1f %10.0f\n", m.particles, steps,
+                    m.meanParticleStepsPerSecond, nsPerStep, m.contactsPerParticle,
+                    nsPerStep/(0.5*m.contactsPerParticle), m.bytesPerParticle);
         std::fflush(stdout);
     }
 }
