@@ -138,3 +138,37 @@ TYPED_TEST(DryCollision, undampedCollisionsConserveEnergy)
     this->RecordProperty("worstRelativeEnergyError", std::to_string(worst));
     EXPECT_LT(worst, 1e-6);
 }
+
+TYPED_TEST(DryCollision, integratorIsSecondOrder)
+{
+    // A sphere squeezed between two walls it overlaps on both sides is an
+    // undamped harmonic oscillator (k_total = 2 k) for all time: halving
+    // the step must cut the position error by 4 (ratio within [3.5, 4.5]).
+    constexpr int Dim = TypeParam::value;
+    const double a = 3.0e-4, k = 1.0e3, squeeze = 0.01*a, amplitude = 0.002*a;
+    auto positionError = [&](double dt) {
+        SystemConfig<Dim> config;
+        config.contact.normalModel = NormalModel::linear;
+        config.contact.tangentialModel = TangentialModel::frictionless;
+        config.contact.restitution = 1.0;
+        config.contact.normalStiffness = k;
+        config.timeStepGuard.stepsPerCollision = 1.0;
+        config.walls.push_back(Wall<Dim>::plane(Vec<Dim>::Zero(), unit<Dim>(0)));
+        config.walls.push_back(Wall<Dim>::plane((2.0*a - 2.0*squeeze)*unit<Dim>(0), unit<Dim>(0)));
+        System<Dim> system(config);
+        const double centre = a - squeeze;
+        system.addParticle(1, (centre + amplitude)*unit<Dim>(0), Vec<Dim>::Zero(), a, a, 2650.0);
+        const double omega = std::sqrt(2.0*k/system.particleMass(0));
+        // Quarter-period offset: there the phase error shows at first order.
+        const double end = 3.25*2.0*pi/omega;
+        const int steps = int(std::round(end/dt));
+        system.advance(steps*dt, steps);
+        return std::abs(system.positions()[0].x() - centre
+                        - amplitude*std::cos(omega*system.time()));
+    };
+    const double m = 2650.0*sphereVolume(a);
+    const double period = 2.0*pi*std::sqrt(m/(2.0*k));
+    const double coarse = positionError(period/100.0), fine = positionError(period/200.0);
+    EXPECT_GT(coarse/fine, 3.5);
+    EXPECT_LT(coarse/fine, 4.5);
+}

@@ -254,3 +254,15 @@ TYPED_TEST(CouplingApi, restartFromExportedStateIsBitwiseIdentical)
     EXPECT_EQ(restarted.velocities(), reference.velocities());
     EXPECT_EQ(restarted.angularVelocities(), reference.angularVelocities());
 }
+
+TYPED_TEST(CouplingApi, identicalRunsAreBitwiseIdentical)
+{
+    constexpr int Dim = TypeParam::value;
+    System<Dim> first = settlingPile<Dim>(48, 4u), second = settlingPile<Dim>(48, 4u);
+    first.advance(3000*1.0e-7, 3000);
+    second.advance(3000*1.0e-7, 3000);
+    EXPECT_GT(first.exportContactHistory().size(), 0u);
+    EXPECT_EQ(first.positions(), second.positions());
+    EXPECT_EQ(first.velocities(), second.velocities());
+    EXPECT_EQ(first.ids(), second.ids());
+}
