@@ -75,8 +75,9 @@ private:
                 ContactState<Dim> c;
                 c.normal = d*(1.0/distance);
                 c.gap = distance - ai - aj;
-                c.relativeVelocity = vi - v[j]
-                    - spinCross(omegaI, ai*c.normal) - spinCross(omega[j], aj*c.normal);
+                // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
+                const Spin<Dim> rolling = ai*omegaI + aj*omega[j];
+                c.relativeVelocity = vi - v[j] - spinCross(rolling, c.normal);
                 // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
                 const double inverseMassSum = inverseMassI + inverseMass[j];
                 const double radiusSum = ai + aj;
@@ -87,9 +88,11 @@ private:
                 const ContactForce<Dim> f = law_(c, context.dt, history[k]);
                 forceI += f.total;
                 force[j] -= f.total;
-                // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j).
-                torqueI += leverCross(Vec<Dim>(-ai*c.normal), f.tangential);
-                torque[j] += leverCross(Vec<Dim>(-aj*c.normal), f.tangential);
+                // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
+                // both torques are -a (n x F_t).
+                const Spin<Dim> twist = leverCross(c.normal, f.tangential);
+                torqueI -= ai*twist;
+                torque[j] -= aj*twist;
             }
             force[i] += forceI;
             torque[i] += torqueI;

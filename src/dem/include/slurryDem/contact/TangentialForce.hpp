@@ -77,6 +77,22 @@ struct CoulombSpring
                         double damping, double normalForce) const
     {
         using Traits = TangentialHistoryTraits<Dim>;
+        if constexpr (Dim == 2)
+        {
+            // In 2D everything lies along the tangent t: scalars suffice.
+            const Vec2 t = Traits::tangent(normal);
+            const double slip = slipVelocity.dot(t);
+            double stretch = history + slip*dt;
+            double force = -stiffness*stretch - damping*slip;
+            const double limit = frictionCoefficient*std::max(normalForce, 0.0);
+            if (std::abs(force) > limit)
+            {
+                force = std::copysign(limit, force);
+                stretch = -(force + damping*slip)/stiffness;
+            }
+            history = stretch;
+            return force*t;
+        }
         Vec<Dim> stretch = Traits::toVector(history, normal) + slipVelocity*dt;
         Vec<Dim> force = -stiffness*stretch - damping*slipVelocity;
         const double limit = frictionCoefficient*std::max(normalForce, 0.0);
