@@ -227,14 +227,23 @@ void System<Dim>::rebuild()
     ++builds_;
 }
 
+namespace {
+
+// Weight less the displaced fluid's (buoyancy off: fluid density 0).
+template<int Dim>
+Vec<Dim> apparentWeight(double inverseMass, double radius, double fluidDensity,
+                        const Vec<Dim>& gravity)
+{
+    return (1.0/inverseMass - fluidDensity*sphereVolume(radius))*gravity;
+}
+
+} // namespace
+
 template<int Dim>
 typename System<Dim>::Vector System<Dim>::bodyForce(std::size_t i) const
 {
-    // Weight less the displaced fluid's (buoyancy off: fluid density 0).
-    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
-    const double apparentMass = 1.0/particles_.inverseMass[i]
-                              - fluidDensity*sphereVolume(particles_.radius[i]);
-    return apparentMass*config_.gravity;
+    return apparentWeight<Dim>(particles_.inverseMass[i], particles_.radius[i],
+                               config_.buoyancy ? config_.fluidDensity : 0.0, config_.gravity);
 }
 
 template<int Dim>
@@ -266,7 +275,12 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     const std::size_t n = p.size();
     const bool fluid = p.hasFluidForces();
     const bool periodic = box_.anyPeriodic();
-    const std::vector<Vector>& reference = neighbours_.referencePosition;
+    // Settings in locals: stores into the particle arrays could alias the
+    // members and would force reloads every iteration.
+    const bool rotation = config_.rotation;
+    const Vector gravity = config_.gravity;
+    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
+    const Vector* reference = neighbours_.referencePosition.data();
     double moved2 = 0.0;
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -291,7 +305,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
         {
             p.velocity[i] += p.force[i]*(inverseMass*kickTime);
         }
-        if (config_.rotation) p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*kickTime);
+        if (rotation) p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*kickTime);
         if (driftTime > 0.0)
         {
             p.position[i] += p.velocity[i]*driftTime;
@@ -301,7 +315,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
         }
         if (resetForces)
         {
-            p.force[i] = bodyForce(i);
+            p.force[i] = apparentWeight<Dim>(inverseMass, p.radius[i], fluidDensity, gravity);
             p.torque[i] = SpinTraits<Dim>::zero();
         }
     }
