@@ -13,6 +13,7 @@ add_executable(demUnitTests
     testImmersedImpact.cpp
     testCouplingApi.cpp
     testDragClosures.cpp
+    testWalls.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
