@@ -266,3 +266,54 @@ TYPED_TEST(CouplingApi, identicalRunsAreBitwiseIdentical)
     EXPECT_EQ(first.velocities(), second.velocities());
     EXPECT_EQ(first.ids(), second.ids());
 }
+
+TYPED_TEST(CouplingApi, contactHistoryImportIsIndependentOfParticleOrder)
+{
+    // Two spheres in a sliding, spinning contact. The history exported by
+    // id from one System, imported where the pair is stored the other way
+    // round (j < i), must give the same motion: the stretch is re-expressed
+    // for the swapped pair, not copied.
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.contact.normalStiffness = 1.0e3;
+    config.contact.frictionCoefficient = 0.8;
+    config.sortParticles = false;
+    const Vec<Dim> xA = Vec<Dim>::Zero(), xB = 1.98*a*unit<Dim>(0);
+    const Vec<Dim> vA = 0.01*unit<Dim>(1), vB = -0.005*unit<Dim>(1) - 0.01*unit<Dim>(0);
+    auto run = [&](bool aFirst, System<Dim>* source, int steps) {
+        System<Dim> system(config);
+        for (int k = 0; k < 2; ++k)
+        {
+            const bool isA = (k == 0) == aFirst;
+            const std::size_t from = source ? source->indexOf(isA ? 1 : 2) : 0;
+            system.addParticle(isA ? 1 : 2,
+                               source ? source->positions()[from] : (isA ? xA : xB),
+                               source ? source->velocities()[from] : (isA ? vA : vB), a, a, density);
+            if (source) system.setAngularVelocity(k, source->angularVelocities()[from]);
+        }
+        if (source) system.importContactHistory(source->exportContactHistory());
+        system.advance(steps*2.0e-7, steps);
+        return system;
+    };
+    System<Dim> first = run(true, nullptr, 40); // mid-contact (t_c ~ 200 steps)
+    ASSERT_EQ(first.exportContactHistory().size(), 1u);
+    const System<Dim> same = run(true, &first, 40);
+    const System<Dim> swapped = run(false, &first, 40);
+    for (ParticleId id : {1, 2})
+    {
+        const Vec<Dim> expected = same.velocities()[same.indexOf(id)];
+        const Vec<Dim> got = swapped.velocities()[swapped.indexOf(id)];
+        EXPECT_NEAR((got - expected).norm(), 0.0, 1e-12*expected.norm()) << "id " << id;
+    }
+    // And the history matters here: without it the motion differs.
+    System<Dim> fresh(config);
+    for (ParticleId id : {1, 2})
+    {
+        const std::size_t from = first.indexOf(id);
+        fresh.addParticle(id, first.positions()[from], first.velocities()[from], a, a, density);
+        fresh.setAngularVelocity(fresh.indexOf(id), first.angularVelocities()[from]);
+    }
+    fresh.advance(40*2.0e-7, 40);
+    EXPECT_GT((fresh.velocities()[fresh.indexOf(1)] - same.velocities()[same.indexOf(1)]).norm(),
+              1e-6*same.velocities()[same.indexOf(1)].norm());
+}
