@@ -120,3 +120,34 @@ TYPED_TEST(ImmersedImpact, sizeViscosityPairsAtSameStokesNumberCollapse)
         EXPECT_NEAR(wallRestitution<Dim>(St, a, water),
                     wallRestitution<Dim>(St, 2.0*a, 2.0*water), 0.02) << "St " << St;
 }
+
+TYPED_TEST(ImmersedImpact, squeezeForceOnPairsAndWallsUsesEffectiveRadius)
+{
+    // One tiny step from a known gap and approach speed: the velocity
+    // change gives the force, 6 pi mu a_eff^2 v / max(h, h_min), with
+    // a_eff = a/2 for two equal spheres and a against a wall (1e-6 rel.).
+    constexpr int Dim = TypeParam::value;
+    const double v = 0.01, dt = 1.0e-12;
+    for (double gap : {2.0e-3*a, 2.0e-5*a}) // above and below h_min = 1e-4 a
+    {
+        const double h = std::max(gap, 1.0e-4*a);
+        SystemConfig<Dim> config = immersedConfig<Dim>(water, true);
+        config.contact.elastohydrodynamicGap = false;
+        config.walls.clear();
+        System<Dim> pair(config);
+        pair.addParticle(1, -(a + 0.5*gap)*unit<Dim>(0), 0.5*v*unit<Dim>(0), a, apparentRatio*a, density);
+        pair.addParticle(2, (a + 0.5*gap)*unit<Dim>(0), -0.5*v*unit<Dim>(0), a, apparentRatio*a, density);
+        const double m = pair.particleMass(0);
+        pair.advance(dt, 1);
+        const double pairForce = -m*(pair.velocities()[pair.indexOf(1)].x() - 0.5*v)/dt;
+        const double expectedPair = 6.0*pi*water*0.25*a*a*v/h;
+        EXPECT_NEAR(pairForce, expectedPair, 1e-6*expectedPair) << "gap/a " << gap/a;
+
+        System<Dim> wall(immersedConfig<Dim>(water, true));
+        wall.addParticle(1, (a + gap)*unit<Dim>(1), -v*unit<Dim>(1), a, apparentRatio*a, density);
+        wall.advance(dt, 1);
+        const double wallForce = m*(wall.velocities()[0].y() + v)/dt;
+        const double expectedWall = 6.0*pi*water*a*a*v/h;
+        EXPECT_NEAR(wallForce, expectedWall, 1e-6*expectedWall) << "gap/a " << gap/a;
+    }
+}
