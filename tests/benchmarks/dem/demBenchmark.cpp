@@ -77,6 +77,13 @@ void printBed(const std::vector<BedModel>& models, int steps)
                     m.stepsPerBuild, m.contactsPerParticle);
         std::fflush(stdout);
     }
+    // The coupling's per-particle fluid arrays (K, u_f, other force, drag
+    // impulse) exist once it sets a fluid force; dry runs do not pay them.
+    System<2> coupled = denseBed(11000, 100, models.front());
+    coupled.setFluidForce(0, 0.0, Vec2::Zero(), Vec2::Zero());
+    coupled.advance(benchmarkStep(coupled), 1);
+    std::printf("# with the coupling's fluid arrays: %.0f B/particle\n",
+                double(coupled.memoryBytes())/double(coupled.size()));
 }
 
 void printScaling(const BedModel& model)
