@@ -64,9 +64,12 @@ double wallRestitution(double St, double a, double viscosity, bool lubrication =
         system.advance(dt, 1);
         const double y = system.positions()[0].y(), v = system.velocities()[0].y();
         rebounding = rebounding || v > 0.0;
-        if (rebounding && y > start) return v/v0;               // left the reach
-        if (rebounding && v < 1.0e-3*v0) return std::max(v, 0.0)/v0; // stopped
-        if (!rebounding && v > -1.0e-4*v0) return 0.0;            // stopped on the way in
+        if (rebounding && y > start) return v/v0; // left the reach
+        // Stopped by the film, judged only off contact: v passes through
+        // zero inside every contact.
+        const bool touching = y < a;
+        if (!touching && rebounding && v < 1.0e-3*v0) return std::max(v, 0.0)/v0;
+        if (!touching && !rebounding && v > -1.0e-4*v0) return 0.0;
     }
     ADD_FAILURE() << "impact did not finish at St " << St;
     return -1.0;
