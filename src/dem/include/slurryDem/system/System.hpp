@@ -65,8 +65,9 @@ public:
                       double radius, double apparentRadius, double density);
 
     // Removes the particles at these indices (any order, duplicates
-    // ignored); returns how many were removed. Contact history of the
-    // others is kept.
+    // ignored; an index >= size() throws std::out_of_range and removes
+    // nothing); returns how many were removed. The others keep their order
+    // and contact history.
     std::size_t removeParticles(const std::vector<std::size_t>& indices);
     // The same by id; ids not present are ignored.
     std::size_t removeParticlesById(const std::vector<ParticleId>& ids);
