@@ -35,6 +35,7 @@ Description
 
 #include "volFields.H"
 #include "regIOobject.H"
+#include "labelPair.H"
 
 namespace Foam
 {
@@ -77,6 +78,22 @@ public:
 
     //- Number of particles present
     virtual label size() const = 0;
+
+
+    // Particle data for function objects and utilities (copies, in the
+    // DEM's current order; 2D centres on the slab's mid-plane)
+
+        virtual labelList ids() const = 0;
+        virtual pointField positions() const = 0;
+        virtual vectorField velocities() const = 0;
+        virtual scalarField radii() const = 0;
+        //- Overlapping contacts per particle (particles and walls)
+        virtual labelList contactsPerParticle() const = 0;
+        //- Particle-particle and particle-wall contacts now
+        virtual labelPair contactCounts() const = 0;
+        //- Particles that left through open patches, and re-injected
+        virtual label nLeft() const = 0;
+        virtual label nRecycled() const = 0;
 };
 
 } // End namespace slurry

@@ -728,6 +728,60 @@ void Foam::slurry::demCloudImpl<Dim>::updateCouplingFields()
 
 
 template<int Dim>
+Foam::labelList Foam::slurry::demCloudImpl<Dim>::ids() const
+{
+    labelList l(system_->size());
+    forAll(l, i) l[i] = label(system_->ids()[i]);
+    return l;
+}
+
+
+template<int Dim>
+Foam::pointField Foam::slurry::demCloudImpl<Dim>::positions() const
+{
+    pointField l(system_->size());
+    forAll(l, i) l[i] = toFoamPoint(system_->positions()[i]);
+    return l;
+}
+
+
+template<int Dim>
+Foam::vectorField Foam::slurry::demCloudImpl<Dim>::velocities() const
+{
+    vectorField l(system_->size());
+    forAll(l, i) l[i] = toFoam(system_->velocities()[i]);
+    return l;
+}
+
+
+template<int Dim>
+Foam::scalarField Foam::slurry::demCloudImpl<Dim>::radii() const
+{
+    scalarField l(system_->size());
+    forAll(l, i) l[i] = system_->radii()[i];
+    return l;
+}
+
+
+template<int Dim>
+Foam::labelList Foam::slurry::demCloudImpl<Dim>::contactsPerParticle() const
+{
+    const std::vector<int> c(system_->contactsPerParticle());
+    labelList l(c.size());
+    forAll(l, i) l[i] = c[i];
+    return l;
+}
+
+
+template<int Dim>
+Foam::labelPair Foam::slurry::demCloudImpl<Dim>::contactCounts() const
+{
+    const dem::ContactCounts c(system_->contactCounts());
+    return labelPair(label(c.particleParticle), label(c.particleWall));
+}
+
+
+template<int Dim>
 bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
 {
     const std::size_t n = system_->size();

@@ -119,6 +119,14 @@ public:
     void evolve();
     void updateCouplingFields();
     label size() const { return label(system_->size()); }
+    labelList ids() const;
+    pointField positions() const;
+    vectorField velocities() const;
+    scalarField radii() const;
+    labelList contactsPerParticle() const;
+    labelPair contactCounts() const;
+    label nLeft() const { return nLeft_; }
+    label nRecycled() const { return nRecycled_; }
 
     bool writeData(Ostream& os) const;
     bool writeObject
