@@ -43,3 +43,10 @@ slurry_case_test(seed_reproducible               seedParticles/reproducible)
 slurry_case_test(seed_impossible_cv07            seedParticles/impossible -c 0.7)
 slurry_case_test(seed_jammed_cv034               seedParticles/impossible -c 0.34 -m "insertion jammed")
 slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)
+
+# Fixed bed (frozen grains, porosity 0.43, doubly periodic): dp/L vs Ergun;
+# solid volume conserved by every porosity model, grains straddling cells
+# and periodic boundaries
+slurry_case_test(fixedBed_ergun_divided          fixedBed/run -m divided -t 5)
+slurry_case_test(fixedBed_conservation_centreCell fixedBed/run -m centreCell -t 0)
+slurry_case_test(fixedBed_conservation_diffusion fixedBed/run -m diffusion -t 0)

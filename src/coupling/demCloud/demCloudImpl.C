@@ -297,6 +297,7 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
 
     cellOfId_.setSize(nextId_, -1);
     KOfId_.setSize(nextId_, 0);
+    uFluidOfId_.setSize(nextId_, Zero);
     label nOutside = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -390,6 +391,7 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
         const vector F = Vp*(G - rho*gradp[c]);
         system_->setFluidForce(i, K, toDem(uf), toDem(F));
         KOfId_[ids[i]] = K;
+        uFluidOfId_[ids[i]] = uf;
     }
 }
 
@@ -558,16 +560,18 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     mappedVolume_(0),
     particleVolume_(0),
     clippedVolume_(0),
-    momentumImbalance_(0)
+    momentumImbalance_(0),
+    frozen_(false)
 {
     const dictionary& cd = couplingDict_;
     checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
-        "interpolation", "recycleOutflow", "inletPatch", "dividedCoeffs",
+        "interpolation", "recycleOutflow", "inletPatch", "frozenParticles", "dividedCoeffs",
         "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs"});
     nSubsteps_ = label(readScalar(cd, "nSubsteps", 100, 1, 1e7, false, false, "DEM substeps per fluid step"));
     porosityMin_ = readScalar(cd, "porosityMin", 0.2, 0, 1, true, true, "eps_min, the porosity clip");
     interpolationScheme_ = readChoice(cd, "interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
     recycle_ = cd.getOrDefault<bool>("recycleOutflow", false);
+    frozen_ = cd.getOrDefault<bool>("frozenParticles", false);
     if (recycle_)
     {
         const word inletName(cd.getOrDefault<word>("inletPatch", "inlet"));
@@ -633,6 +637,13 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
 {
     const scalar dt = mesh_.time().deltaTValue();
     setFluidForces();
+    if (frozen_)
+    {
+        updateCouplingFields();
+        Info<< "DEM: " << system_->size() << " particles held fixed" << nl;
+        reportExchange();
+        return;
+    }
     try
     {
         system_->advance(dt, nSubsteps_);
@@ -664,9 +675,17 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     Info<< "DEM: " << system_->size() << " particles, contacts " << cc.particleParticle
         << " particle-particle " << cc.particleWall << " particle-wall, left " << nLeft_
         << " recycled " << nRecycled_ << " waiting " << waiting_.size()
-        << ", kinetic energy " << system_->kineticEnergy() << " J" << nl
-        << "DEM: solid volume mapped " << mappedVolume_ << " of " << particleVolume_
-        << " m3 (clipped at porosityMin " << clippedVolume_ << "), momentum exchange imbalance "
+        << ", kinetic energy " << system_->kineticEnergy() << " J" << nl;
+    reportExchange();
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
+{
+    Info<< "DEM: solid volume mapped " << mappedVolume_ << " of " << particleVolume_
+        << " m3, relative error " << (mappedVolume_ - particleVolume_)/max(particleVolume_, VSMALL)
+        << " (clipped at porosityMin " << clippedVolume_ << "), momentum exchange imbalance "
         << momentumImbalance_ << endl;
 }
 
@@ -706,11 +725,13 @@ void Foam::slurry::demCloudImpl<Dim>::updateCouplingFields()
     Kc = 0;
     vectorField dragSum(mesh_.nCells(), Zero);
     vector totalDrag(Zero);
-    if (system_->time() > 0)
+    if (system_->time() > 0 || frozen_)
     {
         for (std::size_t i = 0; i < n; ++i)
         {
-            const vector F = toFoam(system_->averageDragForce(i));
+            const vector F = frozen_
+              ? vector(KOfId_[ids[i]]*(uFluidOfId_[ids[i]] - toFoam(system_->velocities()[i])))
+              : toFoam(system_->averageDragForce(i));
             dragSum[cells[i]] += F;
             totalDrag += F;
             Kc[cells[i]] += KOfId_[ids[i]];

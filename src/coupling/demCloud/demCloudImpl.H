@@ -80,6 +80,10 @@ class demCloudImpl
     DynamicList<label> cellOfId_;
     //- Drag coefficient [kg/s] given to each particle for the last advance
     DynamicList<scalar> KOfId_;
+    //- Fluid velocity at each particle for the last advance, by id
+    DynamicList<vector> uFluidOfId_;
+    //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
+    bool frozen_;
     label nextId_;
 
     // Counters of particles crossing open boundaries
@@ -111,6 +115,8 @@ class demCloudImpl
         void reinjectWaiting();
         void setFluidForces();
         void writeVtk() const;
+        //- Log the solid volume and momentum bookkeeping of the last map
+        void reportExchange() const;
 
 public:
 
