@@ -73,7 +73,6 @@ Usage
 
 SourceFiles
     channelStats.C
-    channelStatsDetectors.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -150,7 +149,7 @@ class channelStats
     // Private Member Functions
 
         void checkKeywords(const dictionary& dict) const;
-        void setGeometry();
+        void setGeometry(const dictionary& dict);
         void writeFileHeader(Ostream& os);
 
         //- Measure the window and the section crossings of this step

@@ -1,0 +1,653 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "channelStats.H"
+#include "demCloud.H"
+#include "volFields.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+#include "ListListOps.H"
+#include "OStringStream.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(channelStats, 0);
+    addToRunTimeSelectionTable(functionObject, channelStats, dictionary);
+}
+}
+
+namespace
+{
+
+// Every processor's list, concatenated on the master (empty elsewhere)
+template<class T>
+Foam::List<T> gatherOnMaster(const Foam::List<T>& local)
+{
+    using namespace Foam;
+    List<List<T>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    if (!Pstream::master()) return List<T>();
+    return ListListOps::combine<List<T>>(all, accessOp<List<T>>());
+}
+
+// Keywords of every function object (functionObject, timeControl, writeFile)
+const Foam::wordList commonKeywords
+({
+    "type", "libs", "enabled", "log", "region", "executeControl",
+    "executeInterval", "writeControl", "writeInterval", "timeStart",
+    "timeEnd", "writePrecision", "writeToFile", "useUserTime"
+});
+
+const Foam::wordList channelStatsKeywords
+({
+    "direction", "window", "section", "averagingWindow", "steadyTolerance",
+    "startupTime", "referenceTime", "clogFraction", "clogDuration",
+    "stopAtClog", "nBins"
+});
+
+bool withinTolerance(const Foam::scalar a, const Foam::scalar b, const Foam::scalar tol)
+{
+    return Foam::mag(a - b) <= tol*Foam::max(Foam::mag(a), Foam::mag(b));
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::channelStats::checkKeywords
+(
+    const dictionary& dict
+) const
+{
+    for (const entry& e : dict)
+    {
+        const word& key = e.keyword();
+        if (!commonKeywords.found(key) && !channelStatsKeywords.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "channelStats " << name() << ": unknown keyword '" << key
+                << "'. Valid keywords: " << channelStatsKeywords
+                << " and the usual " << commonKeywords
+                << exit(FatalIOError);
+        }
+    }
+    if (dict.found("window"))
+    {
+        const dictionary& w = dict.subDict("window");
+        for (const entry& e : w)
+        {
+            if (e.keyword() != "min" && e.keyword() != "max")
+            {
+                FatalIOErrorInFunction(w)
+                    << "channelStats " << name() << ": unknown keyword '"
+                    << e.keyword() << "' in window. Valid keywords: (min max)"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+}
+
+
+void Foam::functionObjects::channelStats::setGeometry
+(
+    const dictionary& dict
+)
+{
+    const boundBox& bb = mesh_.bounds();
+    sMin_ = GREAT;
+    sMax_ = -GREAT;
+    const pointField corners(bb.points());
+    for (const point& p : corners)
+    {
+        sMin_ = min(sMin_, p & direction_);
+        sMax_ = max(sMax_, p & direction_);
+    }
+
+    boundBox clipped(window_);
+    clipped.min() = max(clipped.min(), bb.min());
+    clipped.max() = min(clipped.max(), bb.max());
+    const vector span = clipped.span();
+    if (cmptMin(span) <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "channelStats " << name() << ": window " << window_
+            << " does not overlap the mesh " << bb << exit(FatalIOError);
+    }
+    windowVolume_ = span.x()*span.y()*span.z();
+
+    // 2D: one empty direction; the plane area is the volume over the depth
+    twoD_ = (mesh_.nSolutionD() == 2);
+    windowArea_ = 0;
+    if (twoD_)
+    {
+        const Vector<label>& solD = mesh_.solutionD();
+        for (direction i = 0; i < vector::nComponents; ++i)
+        {
+            if (solD[i] < 0) windowArea_ = windowVolume_/span[i];
+        }
+    }
+}
+
+
+void Foam::functionObjects::channelStats::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "Channel statistics (slurryFoam channelStats)");
+    writeHeader(os, "direction " + Foam::name(direction_));
+    {
+        OStringStream w;
+        w << "window " << window_ << ", volume " << windowVolume_ << " m3";
+        if (twoD_) w << ", area " << windowArea_ << " m2";
+        writeHeader(os, w.str());
+    }
+    writeHeader(os, "section at " + Foam::name(section_) + " m along direction");
+    writeHeader
+    (
+        os,
+        "sand: mean particle velocity in the window; fluid: sum(eps U V)/sum(eps V);"
+        " cv: sphere volume/window volume (2D slab convention); area: 2D area fraction"
+    );
+    writeHeader(os, "volumeFlux [m3/s], particleFlux [1/s]: sand through the section, averaged since the previous line");
+    writeCommented(os, "time");
+    for
+    (
+        const char* col
+      : {
+            "sand", "fluid", "ratio", "N", "cv", "area", "volumeFlux",
+            "particleFlux", "pp", "pw", "left", "recycled"
+        }
+    )
+    {
+        if (!twoD_ && word(col) == "area") continue;
+        writeTabbed(os, col);
+    }
+    os << endl;
+}
+
+
+Foam::scalar Foam::functionObjects::channelStats::measure
+(
+    const pointField& x,
+    const vectorField& v,
+    const scalarField& r,
+    const labelList& ids,
+    const bool havePrev
+)
+{
+    const scalar period = sMax_ - sMin_;
+    scalar sumV = 0, sumVolume = 0, sumArea = 0, stepVolume = 0;
+    nWindow_ = 0;
+
+    forAll(x, i)
+    {
+        const scalar volume = 4.0/3.0*constant::mathematical::pi*pow3(r[i]);
+        if (window_.contains(x[i]))
+        {
+            ++nWindow_;
+            sumV += v[i] & direction_;
+            sumVolume += volume;
+            sumArea += constant::mathematical::pi*sqr(r[i]);
+        }
+
+        // Signed crossings of the section (and its periodic images)
+        const scalar s = x[i] & direction_;
+        const auto iter = lastS_.cfind(ids[i]);
+        if (havePrev && iter.found())
+        {
+            const scalar s0 = *iter;
+            scalar ds = s - s0;
+            ds -= period*std::round(ds/period);
+            const scalar n =
+                std::floor((s0 + ds - section_)/period)
+              - std::floor((s0 - section_)/period);
+            crossings_ += n;
+            crossedVolume_ += n*volume;
+            stepVolume += n*volume;
+        }
+        lastS_.set(ids[i], s);
+    }
+
+    sandVelocity_ = nWindow_ ? sumV/nWindow_ : 0;
+    cv_ = sumVolume/windowVolume_;
+    areaFraction_ = twoD_ ? sumArea/windowArea_ : 0;
+    return stepVolume;
+}
+
+
+Foam::Tuple2<Foam::scalar, Foam::point>
+Foam::functionObjects::channelStats::densestWindowCell() const
+{
+    Tuple2<scalar, point> best(-1, point::zero);
+    if (mesh_.foundObject<volScalarField>("porosity"))
+    {
+        const volScalarField& eps = mesh_.lookupObject<volScalarField>("porosity");
+        const vectorField& C = mesh_.C().primitiveField();
+        forAll(C, celli)
+        {
+            if (window_.contains(C[celli]) && 1 - eps[celli] > best.first())
+            {
+                best = Tuple2<scalar, point>(1 - eps[celli], C[celli]);
+            }
+        }
+    }
+    List<Tuple2<scalar, point>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = best;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const auto& b : all)
+    {
+        if (b.first() > best.first()) best = b;
+    }
+    return best;
+}
+
+
+void Foam::functionObjects::channelStats::writeReport
+(
+    const word& fileName,
+    const string& line
+) const
+{
+    if (!Pstream::master() || !writeToFile()) return;
+    autoPtr<OFstream> os = createFile(fileName);
+    writeHeader(os(), "channelStats " + name() + ": " + fileName);
+    os() << line.c_str() << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::channelStats::channelStats
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, name, dict),
+    direction_(1, 0, 0),
+    window_(mesh_.bounds()),
+    section_(0),
+    averagingWindow_(0),
+    steadyTolerance_(0.02),
+    startupTime_(0),
+    referenceTime_(0),
+    clogFraction_(0.1),
+    clogDuration_(0),
+    stopAtClog_(false),
+    nBins_(20),
+    sMin_(0), sMax_(0), windowVolume_(0), windowArea_(0), twoD_(false),
+    crossings_(0), crossedVolume_(0),
+    lastWriteTime_(runTime.value()),
+    warnedNoParticles_(false),
+    sandVelocity_(0), fluidVelocity_(0), nWindow_(0), cv_(0),
+    areaFraction_(0),
+    steadyStart_(0), steadySumDt_(0), steadySumSand_(0), steadySumFluid_(0),
+    nSteadyWindows_(0), prevSand_(0), prevFluid_(0), steadyFound_(false),
+    refVolume_(0), refSandSum_(0), refDt_(0), referenceDone_(false),
+    referenceFlux_(0), referenceSand_(0), clogFound_(false)
+{
+    read(dict);
+    writeFileHeader(file());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::channelStats::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+    checkKeywords(dict);
+
+    direction_ = dict.getOrDefault<vector>("direction", vector(1, 0, 0));
+    if (mag(direction_) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "channelStats " << name() << ": direction must not be zero"
+            << exit(FatalIOError);
+    }
+    direction_ /= mag(direction_);
+
+    window_ = mesh_.bounds();
+    if (dict.found("window"))
+    {
+        const dictionary& w = dict.subDict("window");
+        window_ = boundBox
+        (
+            w.getOrDefault<point>("min", window_.min()),
+            w.getOrDefault<point>("max", window_.max())
+        );
+    }
+    setGeometry(dict);
+
+    const scalar endTime = time_.endTime().value();
+    const scalar span = max(endTime - time_.startTime().value(), SMALL);
+    section_ = dict.getOrDefault<scalar>("section", 0.5*(sMin_ + sMax_));
+    averagingWindow_ = dict.getCheckOrDefault<scalar>
+        ("averagingWindow", 0.1*span, scalarMinMax(0, GREAT));
+    steadyTolerance_ = dict.getCheckOrDefault<scalar>
+        ("steadyTolerance", 0.02, scalarMinMax(0, 1));
+    startupTime_ = dict.getCheckOrDefault<scalar>
+        ("startupTime", time_.startTime().value(), scalarMinMax(0, GREAT));
+    referenceTime_ = dict.getCheckOrDefault<scalar>
+        ("referenceTime", 0.1*span, scalarMinMax(0, GREAT));
+    clogFraction_ = dict.getCheckOrDefault<scalar>
+        ("clogFraction", 0.1, scalarMinMax(0, 1));
+    clogDuration_ = dict.getCheckOrDefault<scalar>
+        ("clogDuration", 0.1*span, scalarMinMax(0, GREAT));
+    stopAtClog_ = dict.getOrDefault<Switch>("stopAtClog", false);
+    nBins_ = dict.getCheckOrDefault<label>("nBins", 20, labelMinMax(1, labelMax));
+
+    if (averagingWindow_ <= 0 || referenceTime_ <= 0 || clogDuration_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "channelStats " << name() << ": averagingWindow, referenceTime"
+            << " and clogDuration must be positive (seconds)"
+            << exit(FatalIOError);
+    }
+    steadyStart_ = startupTime_;
+
+    Info<< type() << ' ' << name() << ": window " << window_
+        << ", section at " << section_ << " along " << direction_
+        << ", averaging window " << averagingWindow_ << " s (tolerance "
+        << steadyTolerance_ << "), clog below " << clogFraction_
+        << " of the reference flux (" << startupTime_ << " to "
+        << startupTime_ + referenceTime_ << " s) for " << clogDuration_
+        << " s" << (stopAtClog_ ? ", stop at clog" : "") << nl << endl;
+    return true;
+}
+
+
+bool Foam::functionObjects::channelStats::execute()
+{
+    const scalar t = time_.value();
+    const scalar dt = time_.deltaTValue();
+
+    // Fluid: porosity-weighted interstitial velocity over the window cells
+    {
+        const volVectorField& U = lookupObject<volVectorField>("U");
+        const scalarField* epsPtr = nullptr;
+        if (foundObject<volScalarField>("porosity"))
+        {
+            epsPtr = &lookupObject<volScalarField>("porosity").primitiveField();
+        }
+        const vectorField& C = mesh_.C().primitiveField();
+        const scalarField& V = mesh_.V();
+        scalar sumEpsUV = 0, sumEpsV = 0;
+        forAll(C, celli)
+        {
+            if (!window_.contains(C[celli])) continue;
+            const scalar epsV = (epsPtr ? (*epsPtr)[celli] : 1.0)*V[celli];
+            sumEpsUV += epsV*(U[celli] & direction_);
+            sumEpsV += epsV;
+        }
+        reduce(sumEpsUV, sumOp<scalar>());
+        reduce(sumEpsV, sumOp<scalar>());
+        fluidVelocity_ = sumEpsV > 0 ? sumEpsUV/sumEpsV : 0;
+    }
+
+    // Sand
+    pointField x;
+    vectorField v;
+    const bool haveCloud = foundObject<slurry::demCloud>("particles");
+    if (haveCloud)
+    {
+        const auto& cloud = lookupObject<slurry::demCloud>("particles");
+        x = gatherOnMaster(cloud.positions());
+        v = gatherOnMaster(cloud.velocities());
+        const scalarField r(gatherOnMaster(cloud.radii()));
+        const labelList ids(gatherOnMaster(cloud.ids()));
+        scalar stepVolume = 0;
+        if (Pstream::master())
+        {
+            stepVolume = measure(x, v, r, ids, true);
+        }
+        Pstream::scatter(stepVolume);
+        Pstream::scatter(sandVelocity_);
+        detectSteady(t, dt);
+        detectClog(t, dt, stepVolume, x, v);
+    }
+    else if (!warnedNoParticles_)
+    {
+        warnedNoParticles_ = true;
+        Info<< type() << ' ' << name() << ": no particles in this case:"
+            << " fluid only, clog detection off" << endl;
+        detectSteady(t, dt);
+    }
+    else
+    {
+        detectSteady(t, dt);
+    }
+
+    return true;
+}
+
+
+bool Foam::functionObjects::channelStats::write()
+{
+    const scalar t = time_.value();
+    const scalar interval = t - lastWriteTime_;
+    const scalar volumeFlux = interval > 0 ? crossedVolume_/interval : 0;
+    const scalar particleFlux = interval > 0 ? crossings_/interval : 0;
+    crossedVolume_ = 0;
+    crossings_ = 0;
+    lastWriteTime_ = t;
+
+    labelPair contacts(0, 0);
+    label nLeft = 0, nRecycled = 0;
+    if (foundObject<slurry::demCloud>("particles"))
+    {
+        const auto& cloud = lookupObject<slurry::demCloud>("particles");
+        contacts = cloud.contactCounts();
+        nLeft = cloud.nLeft();
+        nRecycled = cloud.nRecycled();
+    }
+    const scalar ratio =
+        mag(fluidVelocity_) > VSMALL ? sandVelocity_/fluidVelocity_ : 0;
+
+    if (Pstream::master() && writeToFile())
+    {
+        OFstream& os = file();
+        writeCurrentTime(os);
+        os  << tab << sandVelocity_ << tab << fluidVelocity_ << tab << ratio
+            << tab << nWindow_ << tab << cv_;
+        if (twoD_) os << tab << areaFraction_;
+        os  << tab << volumeFlux << tab << particleFlux
+            << tab << contacts.first() << tab << contacts.second()
+            << tab << nLeft << tab << nRecycled << endl;
+    }
+    if (log)
+    {
+        Info<< type() << ' ' << name() << ": sand " << sandVelocity_
+            << " fluid " << fluidVelocity_ << " ratio " << ratio
+            << " N " << nWindow_ << " cv " << cv_ << " sand flux "
+            << volumeFlux << " m3/s" << nl << endl;
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * * Detectors  * * * * * * * * * * * * * * * //
+
+void Foam::functionObjects::channelStats::detectSteady
+(
+    const scalar t,
+    const scalar dt
+)
+{
+    if (steadyFound_ || t <= startupTime_ + 0.5*dt) return;
+
+    steadySumDt_ += dt;
+    steadySumSand_ += dt*sandVelocity_;
+    steadySumFluid_ += dt*fluidVelocity_;
+    if (t < steadyStart_ + averagingWindow_ - 0.5*dt) return;
+
+    // A window closes: compare its means with the previous window's
+    const scalar sand = steadySumSand_/steadySumDt_;
+    const scalar fluid = steadySumFluid_/steadySumDt_;
+    ++nSteadyWindows_;
+    if
+    (
+        nSteadyWindows_ >= 2
+     && withinTolerance(sand, prevSand_, steadyTolerance_)
+     && withinTolerance(fluid, prevFluid_, steadyTolerance_)
+    )
+    {
+        steadyFound_ = true;
+        const scalar ratio = mag(fluid) > VSMALL ? sand/fluid : 0;
+        OStringStream line;
+        line<< "steady state at t = " << t << " s (windows of "
+            << averagingWindow_ << " s within " << steadyTolerance_
+            << "): sand " << sand << " m/s, fluid " << fluid
+            << " m/s, ratio " << ratio;
+        Info<< type() << ' ' << name() << ": " << line.str().c_str() << nl << endl;
+
+        OStringStream row;
+        row << t << tab << sand << tab << fluid << tab << ratio << tab
+            << averagingWindow_ << tab << steadyTolerance_;
+        writeReport
+        (
+            "steadyState",
+            "# " + line.str() + "\n# time\tsand\tfluid\tratio\taveragingWindow\ttolerance\n"
+          + row.str()
+        );
+    }
+    prevSand_ = sand;
+    prevFluid_ = fluid;
+    steadyStart_ = t;
+    steadySumDt_ = steadySumSand_ = steadySumFluid_ = 0;
+}
+
+
+void Foam::functionObjects::channelStats::detectClog
+(
+    const scalar t,
+    const scalar dt,
+    const scalar stepVolume,
+    const pointField& x,
+    const vectorField& v
+)
+{
+    if (clogFound_ || t <= startupTime_ + 0.5*dt) return;
+
+    const scalar referenceEnd = startupTime_ + referenceTime_;
+    if (!referenceDone_)
+    {
+        refVolume_ += stepVolume;
+        refSandSum_ += dt*sandVelocity_;
+        refDt_ += dt;
+        if (t >= referenceEnd - 0.5*dt)
+        {
+            referenceDone_ = true;
+            referenceFlux_ = refVolume_/refDt_;
+            referenceSand_ = refSandSum_/refDt_;
+            Info<< type() << ' ' << name() << ": reference sand flux "
+                << referenceFlux_ << " m3/s, sand velocity " << referenceSand_
+                << " m/s (" << startupTime_ << " to " << t << " s)" << endl;
+            if (referenceFlux_ <= 0)
+            {
+                WarningInFunction
+                    << "channelStats " << name() << ": no sand flux through"
+                    << " the section in the reference period; clog detection off"
+                    << endl;
+            }
+        }
+        return;
+    }
+    if (referenceFlux_ <= 0) return;
+
+    // Sand flux over the last clogDuration seconds
+    recent_.append(Tuple2<scalar, scalar>(t, stepVolume));
+    label first = 0;
+    while (first < recent_.size() && recent_[first].first() <= t - clogDuration_ + 0.5*dt)
+    {
+        ++first;
+    }
+    if (first > 0)
+    {
+        // Drop what fell out of the window
+        DynamicList<Tuple2<scalar, scalar>> kept(recent_.size() - first);
+        for (label i = first; i < recent_.size(); ++i) kept.append(recent_[i]);
+        recent_.transfer(kept);
+    }
+    if (t < referenceEnd + clogDuration_ - 0.5*dt) return;
+
+    scalar volume = 0;
+    for (const auto& tv : recent_) volume += tv.second();
+    const scalar flux = volume/clogDuration_;
+    if (flux >= clogFraction_*referenceFlux_) return;
+
+    clogFound_ = true;
+
+    // Where: the densest window cell, and the stretch of the channel where
+    // the mean particle velocity is below clogFraction of its reference
+    const Tuple2<scalar, point> densest = densestWindowCell();
+    scalar slowMin = GREAT, slowMax = -GREAT;
+    if (Pstream::master())
+    {
+        const scalar binWidth = (sMax_ - sMin_)/nBins_;
+        scalarField sumV(nBins_, 0);
+        labelList n(nBins_, 0);
+        forAll(x, i)
+        {
+            const label bin =
+                min(nBins_ - 1, max(0, label(((x[i] & direction_) - sMin_)/binWidth)));
+            sumV[bin] += v[i] & direction_;
+            ++n[bin];
+        }
+        forAll(n, bin)
+        {
+            if (n[bin] && sumV[bin]/n[bin] < clogFraction_*referenceSand_)
+            {
+                slowMin = min(slowMin, sMin_ + bin*binWidth);
+                slowMax = max(slowMax, sMin_ + (bin + 1)*binWidth);
+            }
+        }
+    }
+    Pstream::scatter(slowMin);
+    Pstream::scatter(slowMax);
+
+    OStringStream line;
+    line<< "clog at t = " << t << " s: sand flux " << flux << " m3/s over the last "
+        << clogDuration_ << " s, below " << clogFraction_ << " x reference "
+        << referenceFlux_ << " m3/s; densest window cell at " << densest.second()
+        << " (solid fraction " << densest.first() << "); ";
+    if (slowMax > slowMin)
+    {
+        line<< "particles slower than " << clogFraction_*referenceSand_
+            << " m/s from " << slowMin << " to " << slowMax << " m along direction";
+    }
+    else
+    {
+        line<< "no stretch of the channel below " << clogFraction_*referenceSand_ << " m/s";
+    }
+    Info<< type() << ' ' << name() << ": " << line.str().c_str() << nl << endl;
+
+    OStringStream row;
+    row << t << tab << flux << tab << referenceFlux_ << tab
+        << densest.second().x() << tab << densest.second().y() << tab
+        << densest.second().z() << tab << densest.first() << tab
+        << (slowMax > slowMin ? slowMin : NAN) << tab
+        << (slowMax > slowMin ? slowMax : NAN);
+    writeReport
+    (
+        "clog",
+        "# " + line.str()
+      + "\n# time\tflux\treferenceFlux\tdensestX\tdensestY\tdensestZ\tsolidFraction\tslowFrom\tslowTo\n"
+      + row.str()
+    );
+
+    if (stopAtClog_)
+    {
+        Info<< type() << ' ' << name() << ": stopAtClog: writing and ending the run"
+            << nl << endl;
+        const_cast<Time&>(time_).writeAndEnd();
+    }
+}
