@@ -14,4 +14,5 @@ endif()
 
 enable_testing()
 add_subdirectory(src/dem)
+add_subdirectory(applications/utilities/demDropTest)
 add_subdirectory(tests)
