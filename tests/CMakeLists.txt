@@ -50,3 +50,7 @@ slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)
 slurry_case_test(fixedBed_ergun_divided          fixedBed/run -m divided -t 5)
 slurry_case_test(fixedBed_conservation_centreCell fixedBed/run -m centreCell -t 0)
 slurry_case_test(fixedBed_conservation_diffusion fixedBed/run -m diffusion -t 0)
+
+# Restart from latestTime continues as the uninterrupted run (binary fluid
+# fields, full DEM state in <time>/particles): positions to 1e-12 m
+slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)

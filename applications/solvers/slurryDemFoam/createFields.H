@@ -77,6 +77,10 @@ if (gMin(porosity.primitiveField()) <= 0 || gMax(porosity.primitiveField()) > 1)
         << exit(FatalError);
 }
 
+// Track the old-time porosity from the start: ddt(porosity) of the first
+// step after a restart then equals the uninterrupted run's
+porosity.oldTime();
+
 surfaceScalarField porosityf("porosityf", fvc::interpolate(porosity));
 surfaceScalarField porosityPhi("porosityPhi", porosityf*phi);
 
@@ -87,7 +91,7 @@ surfaceScalarField porosityPhi("porosityPhi", porosityf*phi);
 volScalarField particleDragCoeff
 (
     IOobject("particleDragCoeff", runTime.timeName(), mesh,
-        IOobject::NO_READ, IOobject::AUTO_WRITE),
+        IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
     mesh,
     dimensionedScalar(dimDensity/dimTime, Zero),
     zeroGradientFvPatchScalarField::typeName
@@ -96,7 +100,7 @@ volScalarField particleDragCoeff
 volVectorField particleForceExplicit
 (
     IOobject("particleForceExplicit", runTime.timeName(), mesh,
-        IOobject::NO_READ, IOobject::AUTO_WRITE),
+        IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
     mesh,
     dimensionedVector(dimForce/dimVolume, Zero),
     zeroGradientFvPatchVectorField::typeName

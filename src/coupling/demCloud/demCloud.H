@@ -61,7 +61,15 @@ public:
         volVectorField& particleForceExplicit;
     };
 
-    TypeName("demCloud");
+    ClassName("demCloud");
+
+    //- Written as a plain dictionary (<time>/particles), so that the
+    //  solver, utilities and foamDictionary read it back alike
+    virtual const word& type() const
+    {
+        static const word dictionaryType("dictionary");
+        return dictionaryType;
+    }
 
     explicit demCloud(const IOobject& io) : regIOobject(io) {}
     virtual ~demCloud() = default;

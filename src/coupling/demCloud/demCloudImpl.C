@@ -360,7 +360,34 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         {
             records[i] = {hp[i], hq[i], bool(hw[i]), {hs[i].x(), hs[i].y(), hs[i].z()}};
         }
-        system_->importContactHistory(records);
+        if (file.found("force"))
+        {
+            // The integrator's own state too: the restart continues
+            // bitwise as the uninterrupted run (same order, forces,
+            // neighbour-list reference positions)
+            dem::SystemState<Dim> state(system_->exportState());
+            const vectorField force(file.get<vectorField>("force"));
+            const vectorField torque(file.get<vectorField>("torque"));
+            const vectorField reference(file.get<vectorField>("referencePosition"));
+            checkSize("force", force.size());
+            checkSize("torque", torque.size());
+            if (reference.size()) checkSize("referencePosition", reference.size());
+            state.referencePosition.resize(reference.size());
+            for (label i = 0; i < n; ++i)
+            {
+                state.force[i] = toDem(force[i]);
+                spinFromFoam(torque[i], state.torque[i]);
+            }
+            forAll(reference, i) state.referencePosition[i] = toDem(reference[i]);
+            state.forcesValid = file.get<bool>("forcesValid");
+            state.time = file.get<scalar>("demTime");
+            state.contacts = records;
+            system_->importState(state);
+        }
+        else
+        {
+            system_->importContactHistory(records);
+        }
     }
 }
 
@@ -625,7 +652,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     series_.load(seriesFile);
     series_.removeNewer(mesh_.time().value() + 0.5*mesh_.time().deltaTValue());
 
-    updateCouplingFields();
+    // The source fields of a restart are read with the fluid fields
+    mapPorosity();
     if (mesh_.time().timeIndex() == 0) writeVtk();
 }
 
@@ -693,18 +721,38 @@ void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::updateCouplingFields()
 {
+    mapPorosity();
+    mapSource();
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::particleCells
+(
+    List<point>& centres, scalarList& radii, labelList& cells
+) const
+{
     const std::size_t n = system_->size();
     const auto& ids = system_->ids();
-    List<point> centres(n);
-    scalarList radii(n);
-    labelList cells(n);
+    centres.setSize(n);
+    radii.setSize(n);
+    cells.setSize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         centres[i] = toFoamPoint(system_->positions()[i]);
         radii[i] = system_->radii()[i];
         cells[i] = cellOfId_[ids[i]];
     }
+}
 
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::mapPorosity()
+{
+    List<point> centres;
+    scalarList radii;
+    labelList cells;
+    particleCells(centres, radii, cells);
     const scalarField& V = mesh_.V();
     scalarField solid(mesh_.nCells(), Zero);
     porosity_->solidVolume(centres, radii, cells, search_, solid);
@@ -717,6 +765,17 @@ void Foam::slurry::demCloudImpl<Dim>::updateCouplingFields()
     clippedVolume_ = sum(max(porosityMin_ - eps, scalar(0))*V);
     eps = max(eps, porosityMin_);
     fields_.porosity.correctBoundaryConditions();
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::mapSource()
+{
+    const std::size_t n = system_->size();
+    const auto& ids = system_->ids();
+    const scalarField& V = mesh_.V();
+    labelList cells(n);
+    for (std::size_t i = 0; i < n; ++i) cells[i] = cellOfId_[ids[i]];
 
     // Time-averaged drag of the last advance to the fluid, split so that
     // at the current U it is exactly minus the sum of particle drags
@@ -805,6 +864,7 @@ Foam::labelPair Foam::slurry::demCloudImpl<Dim>::contactCounts() const
 template<int Dim>
 bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
 {
+    os.precision(17);
     const std::size_t n = system_->size();
     const auto& ids = system_->ids();
     labelList id(n);
@@ -858,6 +918,23 @@ bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
     os.writeEntry("historyPartner", hq);
     os.writeEntry("historyIsWall", hw);
     os.writeEntry("historyStretch", hs);
+
+    // Integrator state for an exact restart
+    const dem::SystemState<Dim> state(system_->exportState());
+    vectorField force(n), torque(n);
+    // Empty when the neighbour list is to be rebuilt anyway
+    vectorField reference(state.referencePosition.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        force[i] = toFoam(state.force[i]);
+        torque[i] = spinToFoam(state.torque[i]);
+    }
+    forAll(reference, i) reference[i] = toFoamPoint(state.referencePosition[i]);
+    os.writeEntry("force", force);
+    os.writeEntry("torque", torque);
+    os.writeEntry("referencePosition", reference);
+    os.writeEntry("forcesValid", state.forcesValid);
+    os.writeEntry("demTime", state.time);
     return os.good();
 }
 
@@ -872,7 +949,9 @@ bool Foam::slurry::demCloudImpl<Dim>::writeObject
 ) const
 {
     writeVtk();
-    return regIOobject::writeObject(fmt, ver, cmp, valid);
+    // ASCII with round-trip precision: the restart reads back the same
+    // doubles (binary lists inside a dictionary do not read back in v1912)
+    return regIOobject::writeObject(IOstream::ASCII, ver, cmp, valid);
 }
 
 

@@ -115,6 +115,11 @@ class demCloudImpl
         void reinjectWaiting();
         void setFluidForces();
         void writeVtk() const;
+        void particleCells(List<point>& centres, scalarList& radii, labelList& cells) const;
+        //- Solid volume to the porosity field
+        void mapPorosity();
+        //- Drag of the last advance to the fluid source fields
+        void mapSource();
         //- Log the solid volume and momentum bookkeeping of the last map
         void reportExchange() const;
 
