@@ -55,6 +55,14 @@ bool withinTolerance(const Foam::scalar a, const Foam::scalar b, const Foam::sca
     return Foam::mag(a - b) <= tol*Foam::max(Foam::mag(a), Foam::mag(b));
 }
 
+// Words as one line: "(a b c)"
+Foam::string joined(const Foam::wordList& words)
+{
+    Foam::string s("(");
+    for (const Foam::word& w : words) s += (s.size() > 1 ? " " : "") + w;
+    return s + ")";
+}
+
 } // End anonymous namespace
 
 
@@ -72,8 +80,8 @@ void Foam::functionObjects::channelStats::checkKeywords
         {
             FatalIOErrorInFunction(dict)
                 << "channelStats " << name() << ": unknown keyword '" << key
-                << "'. Valid keywords: " << channelStatsKeywords
-                << " and the usual " << commonKeywords
+                << "'. Valid keywords: " << joined(channelStatsKeywords).c_str()
+                << " and the usual " << joined(commonKeywords).c_str()
                 << exit(FatalIOError);
         }
     }
@@ -91,6 +99,27 @@ void Foam::functionObjects::channelStats::checkKeywords
             }
         }
     }
+}
+
+
+Foam::scalar Foam::functionObjects::channelStats::checkedScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const scalar lower,
+    const scalar upper
+) const
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt);
+    if (value < lower || value > upper)
+    {
+        FatalIOErrorInFunction(dict)
+            << "channelStats " << name() << ": " << key << ' ' << value
+            << " out of range [" << lower << ", " << upper << ']'
+            << exit(FatalIOError);
+    }
+    return value;
 }
 
 
@@ -330,20 +359,14 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
     const scalar endTime = time_.endTime().value();
     const scalar span = max(endTime - time_.startTime().value(), SMALL);
     section_ = dict.getOrDefault<scalar>("section", 0.5*(sMin_ + sMax_));
-    averagingWindow_ = dict.getCheckOrDefault<scalar>
-        ("averagingWindow", 0.1*span, scalarMinMax(0, GREAT));
-    steadyTolerance_ = dict.getCheckOrDefault<scalar>
-        ("steadyTolerance", 0.02, scalarMinMax(0, 1));
-    startupTime_ = dict.getCheckOrDefault<scalar>
-        ("startupTime", time_.startTime().value(), scalarMinMax(0, GREAT));
-    referenceTime_ = dict.getCheckOrDefault<scalar>
-        ("referenceTime", 0.1*span, scalarMinMax(0, GREAT));
-    clogFraction_ = dict.getCheckOrDefault<scalar>
-        ("clogFraction", 0.1, scalarMinMax(0, 1));
-    clogDuration_ = dict.getCheckOrDefault<scalar>
-        ("clogDuration", 0.1*span, scalarMinMax(0, GREAT));
+    averagingWindow_ = checkedScalar(dict, "averagingWindow", 0.1*span, 0, GREAT);
+    steadyTolerance_ = checkedScalar(dict, "steadyTolerance", 0.02, 0, 1);
+    startupTime_ = checkedScalar(dict, "startupTime", time_.startTime().value(), 0, GREAT);
+    referenceTime_ = checkedScalar(dict, "referenceTime", 0.1*span, 0, GREAT);
+    clogFraction_ = checkedScalar(dict, "clogFraction", 0.1, 0, 1);
+    clogDuration_ = checkedScalar(dict, "clogDuration", 0.1*span, 0, GREAT);
     stopAtClog_ = dict.getOrDefault<Switch>("stopAtClog", false);
-    nBins_ = dict.getCheckOrDefault<label>("nBins", 20, labelMinMax(1, labelMax));
+    nBins_ = label(checkedScalar(dict, "nBins", 20, 1, 1e6));
 
     if (averagingWindow_ <= 0 || referenceTime_ <= 0 || clogDuration_ <= 0)
     {
