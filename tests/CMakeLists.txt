@@ -54,3 +54,7 @@ slurry_case_test(fixedBed_conservation_diffusion fixedBed/run -m diffusion -t 0)
 # Restart from latestTime continues as the uninterrupted run (binary fluid
 # fields, full DEM state in <time>/particles): positions to 1e-12 m
 slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
+
+# Hindered settling (periodic box, cv 0.03/0.06/0.12): Richardson-Zaki
+# exponent within 15% of Garside & Al-Dibouni
+slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
