@@ -226,10 +226,10 @@ void printUsage(std::ostream& out, const std::string& program)
         << "impactVelocity,St,e,e_over_e_dry to the output CSV and prints a table.\n"
         << "FILE holds 'name value' lines ('#' comments); later options override it.\n\n";
     const DropTestParameters defaults;
-    out << std::left << std::setw(22) << "name" << std::setw(10) << "default"
+    out << std::left << std::setw(22) << "name" << std::setw(14) << "default"
         << std::setw(26) << "valid range" << "meaning\n";
     for (const Entry& entry : entries())
-        out << std::setw(22) << entry.name << std::setw(10) << entry.get(defaults)
+        out << std::setw(22) << entry.name << std::setw(14) << entry.get(defaults)
             << std::setw(26) << entry.range << entry.meaning << '\n';
 }
 

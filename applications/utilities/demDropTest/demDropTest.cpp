@@ -8,7 +8,8 @@
 //
 //   demDropTest [--input FILE] [--name value ...]     (--help lists them)
 // Writes the CSV impactVelocity,St,e,e_over_e_dry (SI units) and prints a
-// table with the outcome of each impact. Exit code 1 on a bad option.
+// table with the outcome of each impact. Exit code 1 on a bad option, 2 if
+// an impact fails (does not end, or the output cannot be written).
 
 #include "DropTestParameters.hpp"
 #include "ImmersedImpact.hpp"
