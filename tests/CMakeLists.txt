@@ -58,3 +58,12 @@ slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
 # Hindered settling (periodic box, cv 0.03/0.06/0.12): Richardson-Zaki
 # exponent within 15% of Garside & Al-Dibouni
 slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
+
+# tutorials/dropTest: Allrun in a temporary copy; columns, no rebound at St < 5,
+# e/e_dry within 0.15 of exp(-35/St) for 30 <= St <= 1000 (0.20 for the 0.6 mm pair), PNG
+add_test(NAME tutorial_dropTest
+         COMMAND ${CMAKE_SOURCE_DIR}/tutorials/dropTest/check --run --binary $<TARGET_FILE:demDropTest>)
+set_tests_properties(tutorial_dropTest PROPERTIES LABELS tutorial TIMEOUT 300)
+add_test(NAME demDropTest_rejects_bad_option COMMAND demDropTest --viscosity -1)
+set_tests_properties(demDropTest_rejects_bad_option PROPERTIES
+    PASS_REGULAR_EXPRESSION "option --viscosity: -1 is outside the range; valid range \\(0, 10\\] Pa s")
