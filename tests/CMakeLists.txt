@@ -67,3 +67,13 @@ set_tests_properties(tutorial_dropTest PROPERTIES LABELS tutorial TIMEOUT 300)
 add_test(NAME demDropTest_rejects_bad_option COMMAND demDropTest --viscosity -1)
 set_tests_properties(demDropTest_rejects_bad_option PROPERTIES
     PASS_REGULAR_EXPRESSION "option --viscosity: -1 is outside the range; valid range \\(0, 10\\] Pa s")
+
+# channelStats function object: window means, section flux, clog detection, dictionary errors
+slurry_case_test(channelStats_fluid_mean         channelStats/fluidMean -t 1e-6)
+slurry_case_test(channelStats_section_flux       channelStats/sectionFlux -t 5)
+slurry_case_test(channelStats_clog_valve         channelStats/clogDetection -c valve)
+slurry_case_test(channelStats_no_clog_flowing    channelStats/clogDetection -c flowing)
+slurry_case_test(channelStats_bad_keyword        channelStats/badKeyword -k typo)
+slurry_case_test(channelStats_bad_window_keyword channelStats/badKeyword -k window)
+slurry_case_test(channelStats_out_of_range       channelStats/badKeyword -k range)
+slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outside)
