@@ -7,6 +7,7 @@
   dpmfoam.py slurry CASE TIME          mean sand / fluid x-velocity, slurryDemFoam
   dpmfoam.py dpm CASE TIME             the same for DPMFoam
   dpmfoam.py subcycles LOG             DPMFoam collision subcycles per fluid step
+  dpmfoam.py loop LOG                  time-loop CPU and wall s per simulated s
 """
 import math
 import re
@@ -161,6 +162,22 @@ def subcycles(log):
     print(len(counts), sum(counts)/max(len(counts), 1), min(counts, default=0), max(counts, default=0))
 
 
+def loop(log):
+    """CPU (ExecutionTime) and wall (ClockTime, whole seconds) per simulated
+    second from the first to the last time step of a log: the time loop
+    without start-up (mesh, fields, seeding or injection set-up)."""
+    rows, t = [], None
+    for line in open(log):
+        m = re.match(r"Time = (" + NUM + r")\s*$", line)
+        if m:
+            t = float(m.group(1))
+        m = re.match(r"ExecutionTime = (" + NUM + r") s\s+ClockTime = (" + NUM + r") s", line)
+        if m and t is not None:
+            rows.append((t, float(m.group(1)), float(m.group(2))))
+    (t0, c0, w0), (t1, c1, w1) = rows[0], rows[-1]
+    print((c1 - c0)/(t1 - t0), (w1 - w0)/(t1 - t0))
+
+
 def positions(particles, out):
     text = open(particles).read()
     pos = text.split("\nposition", 1)[1].split("\nvelocity", 1)[0]
@@ -179,4 +196,4 @@ if __name__ == "__main__":
     cmd, rest = sys.argv[1], sys.argv[2:]
     {"contact": lambda: contact(rest), "positions": lambda: positions(*rest),
      "slurry": lambda: slurry(*rest), "dpm": lambda: dpm(*rest),
-     "subcycles": lambda: subcycles(*rest)}[cmd]()
+     "subcycles": lambda: subcycles(*rest), "loop": lambda: loop(*rest)}[cmd]()
