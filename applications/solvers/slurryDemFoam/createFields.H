@@ -9,6 +9,18 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
+// A case has particles when it has constant/demProperties (else water only)
+const bool hasParticles =
+    IOobject("demProperties", runTime.constant(), mesh)
+   .typeHeaderOk<IOdictionary>(true);
+
+// Before any field is read: a start time left incomplete by a run killed
+// while writing stops here with the previous complete time
+if (hasParticles)
+{
+    slurry::demCloud::checkStartTime(runTime);
+}
+
 Info<< "Reading transportProperties\n" << endl;
 
 volScalarField p
@@ -37,6 +49,12 @@ singlePhaseTransportModel laminarTransport(U, phi);
 volScalarField nu("nu", laminarTransport.nu());
 
 const dictionary& transportDict = laminarTransport;
+if (!(gMin(nu.primitiveField()) > 0))
+{
+    FatalIOErrorInFunction(transportDict)
+        << "nu = " << gMin(nu.primitiveField()) << " in " << transportDict.name()
+        << " must be > 0 (kinematic viscosity, m2/s)" << exit(FatalIOError);
+}
 
 const dimensionedScalar rho
 (
@@ -108,11 +126,7 @@ volVectorField particleForceExplicit
 
 // The particles, when the case has constant/demProperties (else water only)
 autoPtr<slurry::demCloud> particles;
-if
-(
-    IOobject("demProperties", runTime.constant(), mesh)
-   .typeHeaderOk<IOdictionary>(true)
-)
+if (hasParticles)
 {
     particles = slurry::demCloud::New
     ({

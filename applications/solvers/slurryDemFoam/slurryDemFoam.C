@@ -82,6 +82,12 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        // The particles last, under a temporary name renamed when complete:
+        // a time directory with a particles file is complete (restart)
+        if (particles && runTime.writeTime())
+        {
+            particles->write();
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -25,6 +25,9 @@ Description
     Set up from constant/demProperties and constant/couplingProperties;
     particles read from <startTime>/particles and written there at every
     write time, with VTK PolyData in VTK/particles (particles.vtp.series).
+    The solver writes the particles after the fluid fields (they are not
+    AUTO_WRITE), to particles.tmp renamed to particles when complete: a
+    time directory with a particles file is complete.
     Walls come from the mesh's wall patches, periodicity from its cyclic
     patches, 2D from its empty patches.
 
@@ -76,6 +79,11 @@ public:
 
     //- Construct the cloud of the mesh's dimension (2D or 3D)
     static autoPtr<demCloud> New(const fluidFields& fields);
+
+    //- Stop before anything is read when the start time has no particles
+    //  file: a run killed while writing leaves one (particles are written
+    //  last, see write()); the message names the previous complete time
+    static void checkStartTime(const Time& runTime);
 
     //- Advance the particles over one fluid step and update the coupling
     //  fields (porosity and particle source)

@@ -15,6 +15,10 @@
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 #include "slurryDem/contact/ContactSettings.hpp"
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * //
@@ -26,6 +30,53 @@ using Foam::scalar;
 scalar sphereVolume(scalar r)
 {
     return 4.0/3.0*Foam::constant::mathematical::pi*r*r*r;
+}
+
+// Speed beyond any slurry flow [m/s]: a particle this fast means the run
+// is diverging (caught before the drag arithmetic overflows)
+const scalar runawaySpeed = 1e4;
+
+bool finiteVector(const Foam::vector& v)
+{
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+bool runaway(const Foam::vector& v)
+{
+    return !finiteVector(v) || Foam::cmptMax(Foam::cmptMag(v)) > runawaySpeed;
+}
+
+// The latest time before the current one with a particles file (a
+// complete time directory), or "" if none
+Foam::word previousCompleteTime(const Foam::Time& runTime)
+{
+    const Foam::instantList times(runTime.times());
+    Foam::word prev;
+    for (const Foam::instant& t : times)
+    {
+        if
+        (
+            t.value() < runTime.value() - 0.5*Foam::SMALL*Foam::mag(runTime.value())
+         && Foam::isFile(runTime.path()/t.name()/"particles")
+        )
+        {
+            prev = t.name();
+        }
+    }
+    return prev;
+}
+
+Foam::string restartHint(const Foam::Time& runTime)
+{
+    const Foam::word prev(previousCompleteTime(runTime));
+    if (prev.empty())
+    {
+        return "    No earlier time has a particles file: seed the particles"
+            " again (seedParticles, system/seedParticlesDict).";
+    }
+    return "    The previous complete time is " + prev + ": remove "
+        + runTime.timePath() + " to restart from it (startFrom latestTime), or"
+        " set startFrom startTime; startTime " + prev + "; in system/controlDict.";
 }
 
 // Spin as a Foam vector: 2D spin is the z component
@@ -204,12 +255,16 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config)
 {
     const dictionary& d = demDict_;
-    checkKeywords(d, {"FoamFile", "density", "apparentRadiusRatio", "rotation", "skin", "contact"});
+    checkKeywords(d, {"FoamFile", "density", "apparentRadiusRatio", "rotation", "skin", "contact",
+        "overlapTolerance", "relaxOverlaps"});
     density_ = readRequiredScalar(d, "density", 0, GREAT, true, false, "particle density, kg/m3");
     apparentRadiusRatio_ = readScalar(d, "apparentRadiusRatio", 1.0, 1.0, 100.0, false, false,
         "lubrication reach R_I/R_T, 1 for none");
     config.rotation = d.getOrDefault<bool>("rotation", true);
     config.skin = readScalar(d, "skin", 0, 0, GREAT, false, false, "neighbour-list skin, m; 0 for automatic");
+    overlapTolerance_ = readScalar(d, "overlapTolerance", 0.01, 0, 1, false, false,
+        "largest particle overlap at start, a fraction of the smaller radius");
+    relaxOverlaps_ = d.getOrDefault<bool>("relaxOverlaps", false);
 
     const uniformDimensionedVectorField g
     (
@@ -265,24 +320,60 @@ Foam::label Foam::slurry::demCloudImpl<Dim>::locate(const point& x, label seed) 
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::readParticles()
 {
-    IOdictionary file
-    (
-        IOobject("particles", mesh_.time().timeName(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false)
-    );
-    const label n = file.get<label>("nParticles");
-    nextId_ = file.get<label>("nextId");
-    const labelList id(file.get<labelList>("id"));
-    const vectorField position(file.get<vectorField>("position"));
-    const vectorField velocity(file.get<vectorField>("velocity"));
-    const vectorField omega(file.getOrDefault<vectorField>("angularVelocity", vectorField(n, Zero)));
-    const scalarField radius(file.get<scalarField>("radius"));
+    // A truncated or garbled file stops with its name and the previous
+    // complete time, not only the parser's complaint
+    const fileName path(mesh_.time().timePath()/"particles");
+    autoPtr<IOdictionary> filePtr;
+    label n = 0;
+    labelList id;
+    vectorField position, velocity, omega;
+    scalarField radius;
+    const bool threw = FatalError.throwExceptions();
+    const bool threwIO = FatalIOError.throwExceptions();
+    try
+    {
+        filePtr.reset(new IOdictionary
+        (
+            IOobject("particles", mesh_.time().timeName(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false)
+        ));
+        const dictionary& f = filePtr();
+        n = f.get<label>("nParticles");
+        nextId_ = f.get<label>("nextId");
+        id = f.get<labelList>("id");
+        position = f.get<vectorField>("position");
+        velocity = f.get<vectorField>("velocity");
+        omega = f.getOrDefault<vectorField>("angularVelocity", vectorField(n, Zero));
+        radius = f.get<scalarField>("radius");
+        if (f.found("force"))
+        {
+            // parse the restart state here too, so garbage there is caught
+            f.get<vectorField>("force");
+            f.get<vectorField>("torque");
+            f.get<vectorField>("referencePosition");
+        }
+    }
+    catch (const Foam::error& e)
+    {
+        FatalError.throwExceptions(threw);
+        FatalIOError.throwExceptions(threwIO);
+        FatalErrorInFunction
+            << "cannot read the particles file " << path << ":" << nl << "    " << e.message().c_str() << nl
+            << "    the file is truncated or corrupt." << nl << restartHint(mesh_.time()).c_str()
+            << exit(FatalError);
+    }
+    FatalError.throwExceptions(threw);
+    FatalIOError.throwExceptions(threwIO);
+    const IOdictionary& file = filePtr();
+    freshStart_ = !file.found("demTime");
+
     auto checkSize = [&](const char* name, label size)
     {
         if (size != n)
         {
             FatalIOErrorInFunction(file)
                 << "list " << name << " has " << size << " entries, nParticles is " << n
-                << ": the file is truncated or corrupt" << exit(FatalIOError);
+                << ": the file is truncated or corrupt" << nl << restartHint(mesh_.time()).c_str()
+                << exit(FatalIOError);
         }
     };
     checkSize("id", id.size());
@@ -305,6 +396,14 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         {
             FatalIOErrorInFunction(file)
                 << "particle id " << id[i] << " has radius " << radius[i] << "; radius must be > 0"
+                << exit(FatalIOError);
+        }
+        if (!finiteVector(position[i]) || runaway(velocity[i]) || !finiteVector(omega[i]))
+        {
+            FatalIOErrorInFunction(file)
+                << "particle id " << id[i] << " has position " << position[i] << ", velocity "
+                << velocity[i] << ", angularVelocity " << omega[i] << ": not finite or faster than "
+                << runawaySpeed << " m/s; valid: finite values, speed below " << runawaySpeed << " m/s"
                 << exit(FatalIOError);
         }
         if (id[i] < 0 || id[i] >= nextId_)
@@ -395,6 +494,7 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
 {
+    checkParticleStates("before the DEM substeps");
     const volVectorField& U = fields_.U;
     autoPtr<interpolation<vector>> UInterp(interpolation<vector>::New(interpolationScheme_, U));
     const volVectorField gradp(fvc::grad(fields_.p));
@@ -555,6 +655,256 @@ void Foam::slurry::demCloudImpl<Dim>::writeVtk() const
 }
 
 
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkBoundaries(const dem::SystemConfig<Dim>& config) const
+{
+    // A channel needs walls: a mesh without any wall patch and not periodic
+    // in every direction lets particles out through open patches where the
+    // user surely meant walls (e.g. side walls left of type patch)
+    if (!config.walls.empty()) return;
+    wordList open;
+    for (int k = 0; k < Dim; ++k)
+    {
+        if (!config.periodic[k]) open.append(word(k == 0 ? "x" : k == 1 ? "y" : "z"));
+    }
+    if (open.empty()) return;
+    FatalErrorInFunction
+        << "the mesh has no wall patch and is not periodic (cyclic) along " << open
+        << ": particles would leave through the open patches " << mesh_.boundaryMesh().names()
+        << " where a channel has walls." << nl
+        << "    Give the channel walls type wall (system/blockMeshDict), or make"
+        << " the directions without walls cyclic" << exit(FatalError);
+}
+
+
+template<int Dim>
+typename Foam::slurry::demCloudImpl<Dim>::overlapSummary
+Foam::slurry::demCloudImpl<Dim>::findOverlaps
+(
+    const dem::System<Dim>& system,
+    scalar tolerance,
+    int pairs
+) const
+{
+    overlapSummary result;
+    const std::size_t n = system.size();
+    if (!n) return result;
+    const auto& x = system.positions();
+    const auto& r = system.radii();
+    const auto& ids = system.ids();
+    const dem::SystemConfig<Dim>& cfg = system.config();
+    scalar rMax = 0;
+    for (const double ri : r) rMax = max(rMax, ri);
+
+    // Cell list of cells at least a diameter wide over the periodic box
+    // (the mesh bounds), minimum image along periodic axes
+    std::array<long, Dim> nc;
+    DemVec L, h;
+    for (int k = 0; k < Dim; ++k)
+    {
+        L[k] = cfg.boxUpper[k] - cfg.boxLower[k];
+        nc[k] = std::max(1L, long(std::floor(L[k]/(2*rMax))));
+        h[k] = L[k]/nc[k];
+    }
+    auto cellOf = [&](const DemVec& xi, int k)
+    {
+        return std::min(nc[k] - 1, std::max(0L, long(std::floor((xi[k] - cfg.boxLower[k])/h[k]))));
+    };
+    auto key = [&](const std::array<long, Dim>& c)
+    {
+        long kk = 0;
+        for (int k = Dim - 1; k >= 0; --k) kk = kk*nc[k] + c[k];
+        return kk;
+    };
+    std::vector<std::pair<long, std::size_t>> sorted(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::array<long, Dim> c;
+        for (int k = 0; k < Dim; ++k) c[k] = cellOf(x[i], k);
+        sorted[i] = {key(c), i};
+    }
+    std::sort(sorted.begin(), sorted.end());
+
+    // Neighbour cell offsets per axis, wrapped and without duplicates
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::array<std::vector<long>, Dim> cells;
+        for (int k = 0; k < Dim; ++k)
+        {
+            const long ci = cellOf(x[i], k);
+            for (long o = -1; o <= 1; ++o)
+            {
+                long c = ci + o;
+                if (cfg.periodic[k]) c = ((c % nc[k]) + nc[k]) % nc[k];
+                if (c < 0 || c >= nc[k]) continue;
+                if (std::find(cells[k].begin(), cells[k].end(), c) == cells[k].end()) cells[k].push_back(c);
+            }
+        }
+        std::array<std::size_t, Dim> at{};
+        while (true)
+        {
+            std::array<long, Dim> c;
+            for (int k = 0; k < Dim; ++k) c[k] = cells[k][at[k]];
+            const long kc = key(c);
+            auto lo = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(kc, std::size_t(0)));
+            for (auto it = lo; it != sorted.end() && it->first == kc; ++it)
+            {
+                const std::size_t j = it->second;
+                if (j <= i) continue;
+                DemVec d = x[j] - x[i];
+                bool image = false;
+                for (int k = 0; k < Dim; ++k)
+                {
+                    const scalar shift = cfg.periodic[k] ? L[k]*std::round(d[k]/L[k]) : 0;
+                    d[k] -= shift;
+                    image = image || shift != 0;
+                }
+                if ((pairs == 0 && image) || (pairs == 1 && !image)) continue;
+                const scalar overlap = r[i] + r[j] - d.norm();
+                const scalar relative = overlap/min(r[i], r[j]);
+                if (relative > tolerance)
+                {
+                    ++result.count;
+                    if (relative > result.relative)
+                    {
+                        result.relative = relative;
+                        result.overlap = overlap;
+                        result.idA = min(ids[i], ids[j]);
+                        result.idB = max(ids[i], ids[j]);
+                    }
+                }
+            }
+            int k = 0;
+            while (k < Dim && ++at[k] == cells[k].size()) at[k++] = 0;
+            if (k == Dim) break;
+        }
+    }
+    return result;
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>& config)
+{
+    const fileName file(mesh_.time().timePath()/"particles");
+    const overlapSummary start(findOverlaps(*system_, overlapTolerance_));
+    if (!start.count) return;
+    const overlapSummary direct(findOverlaps(*system_, overlapTolerance_, 0));
+    if (!relaxOverlaps_ && !direct.count)
+    {
+        // Only across cyclic patches: seedParticles (as of this commit)
+        // can leave such pairs; warned, not stopped, until it is fixed
+        WarningInFunction
+            << start.count << " pairs of particles overlap across periodic (cyclic) boundaries"
+            << " by more than overlapTolerance " << overlapTolerance_ << " of the smaller radius in "
+            << file << "; largest overlap " << start.overlap << " m (" << start.relative
+            << " of the smaller radius), particle ids " << start.idA << " and " << start.idB << "." << nl
+            << "    Set relaxOverlaps true in constant/demProperties to push them apart before the run"
+            << nl << endl;
+        return;
+    }
+    if (!relaxOverlaps_)
+    {
+        FatalErrorInFunction
+            << direct.count << " pairs of particles overlap by more than overlapTolerance "
+            << overlapTolerance_ << " of the smaller radius in " << file << ";" << nl
+            << "    largest overlap " << direct.overlap << " m (" << direct.relative
+            << " of the smaller radius), particle ids " << direct.idA << " and " << direct.idB << "." << nl
+            << "    Move or remove them, seed again (seedParticles), raise overlapTolerance"
+            << " (valid [0, 1]) or set relaxOverlaps true in constant/demProperties to push"
+            << " them apart before the run" << exit(FatalError);
+    }
+
+    // Push them apart with the DEM alone: no fluid, gravity or lubrication,
+    // strong damping, velocities zeroed every chunk; walls and periodicity
+    // as in the run
+    dem::SystemConfig<Dim> rc(config);
+    rc.gravity = DemVec::Zero();
+    rc.buoyancy = false;
+    rc.rotation = false;
+    rc.contact.lubrication = false;
+    rc.contact.restitution = 0.1;
+    rc.contact.tangentialModel = dem::TangentialModel::frictionless;
+    dem::System<Dim> relax(rc);
+    for (std::size_t i = 0; i < system_->size(); ++i)
+    {
+        relax.addParticle(system_->ids()[i], system_->positions()[i], DemVec::Zero(),
+            system_->radii()[i], system_->radii()[i], density_);
+    }
+    const scalar step = 0.5*relax.criticalTimeStep().criticalStep;
+    const int chunk = 50, maxChunks = 200;
+    int chunks = 0;
+    overlapSummary now(start);
+    while (now.count && chunks < maxChunks)
+    {
+        relax.advance(chunk*step, chunk);
+        for (std::size_t i = 0; i < relax.size(); ++i) relax.setVelocity(i, DemVec::Zero());
+        ++chunks;
+        now = findOverlaps(relax, 0.5*overlapTolerance_);
+    }
+    const overlapSummary after(findOverlaps(relax, overlapTolerance_));
+    if (after.count)
+    {
+        FatalErrorInFunction
+            << "relaxOverlaps: " << start.count << " pairs overlapped by more than overlapTolerance "
+            << overlapTolerance_ << " in " << file << "; after " << chunks*chunk
+            << " DEM steps without fluid " << after.count << " still do (largest " << after.relative
+            << " of the smaller radius, ids " << after.idA << " and " << after.idB << ")." << nl
+            << "    The packing is too dense: seed fewer particles (seedParticles)"
+            << exit(FatalError);
+    }
+
+    // Back to the run's system, by id; every particle must still be inside
+    scalar moved = 0;
+    std::vector<std::size_t> at(nextId_, 0);
+    for (std::size_t j = 0; j < relax.size(); ++j) at[relax.ids()[j]] = j;
+    for (std::size_t i = 0; i < system_->size(); ++i)
+    {
+        const label idi = system_->ids()[i];
+        const DemVec xNew = relax.positions()[at[idi]];
+        moved = max(moved, scalar((xNew - system_->positions()[i]).norm()/system_->radii()[i]));
+        system_->setPosition(i, xNew);
+        const label c = locate(toFoamPoint(xNew), cellOfId_[idi]);
+        if (c < 0)
+        {
+            FatalErrorInFunction
+                << "relaxOverlaps pushed particle id " << idi << " out of the mesh, to "
+                << toFoamPoint(xNew) << ": seed fewer particles (seedParticles)" << exit(FatalError);
+        }
+        cellOfId_[idi] = c;
+    }
+    Info<< "relaxOverlaps: " << start.count << " pairs overlapped by more than overlapTolerance "
+        << overlapTolerance_ << " (largest " << start.relative << " of the smaller radius, ids "
+        << start.idA << " and " << start.idB << "); pushed apart in " << chunks*chunk
+        << " DEM steps without fluid (restitution 0.1, velocities zeroed every " << chunk
+        << " steps): largest overlap now " << findOverlaps(*system_, 0).relative
+        << " of the smaller radius, largest displacement " << moved << " radii" << nl << endl;
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkParticleStates(const char* when) const
+{
+    const auto& ids = system_->ids();
+    for (std::size_t i = 0; i < system_->size(); ++i)
+    {
+        const point x = toFoamPoint(system_->positions()[i]);
+        const vector v = toFoam(system_->velocities()[i]);
+        if (finiteVector(x) && !runaway(v)) continue;
+        const label c = cellOfId_[ids[i]];
+        FatalErrorInFunction
+            << "particle id " << ids[i] << " at position " << x << " has velocity " << v
+            << ": not finite or faster than " << runawaySpeed << " m/s, at time "
+            << mesh_.time().timeName() << " " << when << "; last located in cell " << c;
+        if (c >= 0) FatalError << " (centre " << mesh_.C()[c] << ", fluid velocity " << fields_.U[c] << ")";
+        FatalError
+            << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
+            << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
+            << " the driving pressure" << exit(FatalError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 template<int Dim>
@@ -563,7 +913,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     demCloud
     (
         IOobject("particles", fields.U.time().timeName(), fields.U.mesh(),
-            IOobject::NO_READ, IOobject::AUTO_WRITE)
+            IOobject::NO_READ, IOobject::NO_WRITE)
     ),
     mesh_(fields.U.mesh()),
     fields_(fields),
@@ -577,6 +927,9 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     density_(0),
     apparentRadiusRatio_(1),
     collisionTime_(0),
+    overlapTolerance_(0.01),
+    relaxOverlaps_(false),
+    freshStart_(true),
     drag_(dragModel::New(couplingDict_)),
     porosity_(porosityModel::New(couplingDict_, mesh_)),
     search_(mesh_),
@@ -618,6 +971,27 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
             << " back patches; this mesh has solution directions " << mesh_.solutionD()
             << exit(FatalError);
     }
+    if (Dim == 2)
+    {
+        // Empty front and back do not make a mesh one cell thick: internal
+        // faces facing z mean layers of cells
+        label nLayerFaces = 0;
+        for (label facei = 0; facei < mesh_.nInternalFaces(); ++facei)
+        {
+            const vector& S = mesh_.faceAreas()[facei];
+            if (mag(S.z()) > 0.5*mag(S)) ++nLayerFaces;
+        }
+        if (returnReduce(nLayerFaces, sumOp<label>()))
+        {
+            FatalErrorInFunction
+                << "2D DEM needs a mesh one cell thick along z with empty front and"
+                << " back patches; this mesh has empty patches (solution directions "
+                << mesh_.solutionD() << ") but " << returnReduce(nLayerFaces, sumOp<label>())
+                << " internal faces facing z, i.e. more than one cell layers along z."
+                << nl << "    Give the blocks one cell along z (system/blockMeshDict)"
+                << exit(FatalError);
+        }
+    }
 
     dem::SystemConfig<Dim> config;
     buildConfig(config);
@@ -639,6 +1013,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
         system_.reset(new dem::System<Dim>(config));
         system_->importState(state);
     }
+    checkBoundaries(config);
+    if (freshStart_) checkOverlaps(config);
 
     const dem::TimeStepLimit limit(system_->criticalTimeStep());
     Info<< "DEM (" << Dim << "D): " << system_->size() << " particles, "
@@ -685,6 +1061,7 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict."
             << exit(FatalError);
     }
+    checkParticleStates("after the DEM substeps");
     try
     {
         system_->checkFinite();
@@ -950,8 +1327,33 @@ bool Foam::slurry::demCloudImpl<Dim>::writeObject
 {
     writeVtk();
     // ASCII with round-trip precision: the restart reads back the same
-    // doubles (binary lists inside a dictionary do not read back in v1912)
-    return regIOobject::writeObject(IOstream::ASCII, ver, cmp, valid);
+    // doubles (binary lists inside a dictionary do not read back in v1912).
+    // Written to particles.tmp and renamed when complete: a killed run
+    // leaves no particles file that looks valid (see checkStartTime)
+    // Into the current time directory, as regIOobject::writeObject does
+    const_cast<demCloudImpl<Dim>&>(*this).instance() = mesh_.time().timeName();
+    mkDir(path());
+    const word ext(cmp == IOstream::COMPRESSED ? ".gz" : "");
+    const fileName file(objectPath());
+    const fileName tmp(file + ".tmp");
+    bool ok = false;
+    {
+        OFstream os(tmp, IOstream::ASCII, ver, cmp);
+        ok = os.good() && writeHeader(os) && writeData(os);
+        IOobject::writeEndDivider(os);
+        ok = ok && os.good();
+    }
+    if (!ok)
+    {
+        FatalErrorInFunction
+            << "could not write " << tmp << ext << exit(FatalError);
+    }
+    if (!Foam::mv(tmp + ext, file + ext))
+    {
+        FatalErrorInFunction
+            << "could not rename " << tmp << ext << " to " << file << ext << exit(FatalError);
+    }
+    return true;
 }
 
 
@@ -965,6 +1367,27 @@ namespace slurry
     template class demCloudImpl<2>;
     template class demCloudImpl<3>;
 }
+}
+
+
+void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
+{
+    const fileName file(runTime.timePath()/"particles");
+    if (isFile(file)) return;
+    const word prev(previousCompleteTime(runTime));
+    if (prev.empty())
+    {
+        FatalErrorInFunction
+            << "no particles file " << file << " at the start time " << runTime.timeName()
+            << " (the case has constant/demProperties)." << nl
+            << "    Seed the particles first: seedParticles (system/seedParticlesDict)"
+            << exit(FatalError);
+    }
+    FatalErrorInFunction
+        << "time directory " << runTime.timePath() << " has no particles file: it is"
+        << " incomplete (a run stopped while writing it; slurryDemFoam writes the"
+        << " particles last, under a temporary name" << (isFile(file + ".tmp") ? ", left there" : "")
+        << ")." << nl << restartHint(runTime).c_str() << exit(FatalError);
 }
 
 

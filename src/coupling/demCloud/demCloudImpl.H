@@ -66,6 +66,13 @@ class demCloudImpl
     scalar apparentRadiusRatio_;
     //- Linear law: collision time [s] giving the stiffness (0: not used)
     scalar collisionTime_;
+    //- Largest overlap at start, a fraction of the smaller radius
+    scalar overlapTolerance_;
+    //- Push particles overlapping at start apart before the run
+    bool relaxOverlaps_;
+    //- The particles file carried no DEM state (a fresh start, not a
+    //  restart): overlaps are checked
+    bool freshStart_;
 
     autoPtr<dragModel> drag_;
     autoPtr<porosityModel> porosity_;
@@ -110,6 +117,26 @@ class demCloudImpl
         void addWalls(dem::SystemConfig<Dim>& config) const;
         void addPeriodicity(dem::SystemConfig<Dim>& config) const;
         void readParticles();
+        //- Refuse a mesh that lets particles out where walls are expected
+        void checkBoundaries(const dem::SystemConfig<Dim>& config) const;
+        //- Overlapping pairs beyond tolerance (fraction of the smaller
+        //  radius): count, worst pair and its overlap
+        struct overlapSummary
+        {
+            label count = 0;
+            label idA = -1, idB = -1;
+            scalar overlap = 0, relative = 0;
+        };
+        //  pairs: 0 direct, 1 across periodic boundaries only, 2 all
+        overlapSummary findOverlaps
+        (
+            const dem::System<Dim>& system, scalar tolerance, int pairs = 2
+        ) const;
+        //- Overlaps at start: stop, or push apart (relaxOverlaps)
+        void checkOverlaps(const dem::SystemConfig<Dim>& config);
+        //- Stop naming the particle, its position and cell when a state is
+        //  not finite or runs away
+        void checkParticleStates(const char* when) const;
         label locate(const point& x, label seed) const;
         void handleParticlesOutsideMesh();
         void reinjectWaiting();

@@ -5,9 +5,18 @@
 
 #include "demSettings.H"
 #include "error.H"
+#include "StringStream.H"
 
 namespace
 {
+Foam::string rangeText(Foam::scalar lo, Foam::scalar hi, bool loOpen, bool hiOpen)
+{
+    Foam::OStringStream os;
+    os  << (loOpen ? "(" : "[") << lo << ", " << hi << (hiOpen ? ")" : "]");
+    return os.str();
+}
+
+
 void checkRange
 (
     const Foam::dictionary& dict, const Foam::word& key, Foam::scalar v,
@@ -20,7 +29,7 @@ void checkRange
     {
         FatalIOErrorInFunction(dict)
             << "keyword " << key << " = " << v << " is out of range: valid "
-            << (loOpen ? "(" : "[") << lo << ", " << hi << (hiOpen ? ")" : "]")
+            << rangeText(lo, hi, loOpen, hiOpen).c_str()
             << (what[0] ? " (" : "") << what << (what[0] ? ")" : "")
             << Foam::exit(Foam::FatalIOError);
     }
@@ -50,8 +59,8 @@ Foam::scalar Foam::slurry::readRequiredScalar
     {
         FatalIOErrorInFunction(dict)
             << "missing keyword " << key << " in " << dict.name()
-            << (what[0] ? " (" : "") << what << (what[0] ? ")" : "")
-            << exit(FatalIOError);
+            << (what[0] ? " (" : "") << what << (what[0] ? ")" : "") << "; valid "
+            << rangeText(lo, hi, loOpen, hiOpen).c_str() << exit(FatalIOError);
     }
     const scalar v = dict.get<scalar>(key);
     checkRange(dict, key, v, lo, hi, loOpen, hiOpen, what);
