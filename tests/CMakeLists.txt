@@ -77,3 +77,16 @@ slurry_case_test(channelStats_bad_keyword        channelStats/badKeyword -k typo
 slurry_case_test(channelStats_bad_window_keyword channelStats/badKeyword -k window)
 slurry_case_test(channelStats_out_of_range       channelStats/badKeyword -k range)
 slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outside)
+
+# Bad input: non-zero exit, message naming file, keyword and valid range, no time written
+foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZero densityNegative
+        radiusZero radiusNegative viscosityZero viscosityNegative stiffnessZero stiffnessNegative
+        restitutionZero restitutionAboveOne apparentRadiusSmaller hMinZero hMinNegative
+        overlapping overlappingRelaxed outsideMesh stepAboveCritical meshNotOneCellThick
+        noWallPatches particlesMissing particlesTruncated particlesGarbage
+        restartParticlesTruncated restartParticlesGarbage particleNaNVelocity
+        particleRunawayVelocity divergingRun)
+    slurry_case_test(badInput_${row} badInput/run ${row})
+endforeach()
+# A run killed while writing: last complete time readable and restartable
+slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
