@@ -282,9 +282,11 @@ int main(int argc, char *argv[])
             for (const vector& shift : domain.imageShifts())
             {
                 const point image = c + shift;
+                // Spheres straddle the periodic seams, so an image beyond
+                // the mesh by up to r + the largest radius can still touch
                 if
                 (
-                    domain.nearMesh(image, r)
+                    domain.nearMesh(image, r + 0.5*diameters.maxDiameter())
                  && (
                         grid.overlaps(image, r)
                      || !domain.clearOfBoundaries(image, r)

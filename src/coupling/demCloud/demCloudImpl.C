@@ -682,8 +682,7 @@ typename Foam::slurry::demCloudImpl<Dim>::overlapSummary
 Foam::slurry::demCloudImpl<Dim>::findOverlaps
 (
     const dem::System<Dim>& system,
-    scalar tolerance,
-    int pairs
+    scalar tolerance
 ) const
 {
     overlapSummary result;
@@ -752,14 +751,10 @@ Foam::slurry::demCloudImpl<Dim>::findOverlaps
                 const std::size_t j = it->second;
                 if (j <= i) continue;
                 DemVec d = x[j] - x[i];
-                bool image = false;
                 for (int k = 0; k < Dim; ++k)
                 {
-                    const scalar shift = cfg.periodic[k] ? L[k]*std::round(d[k]/L[k]) : 0;
-                    d[k] -= shift;
-                    image = image || shift != 0;
+                    if (cfg.periodic[k]) d[k] -= L[k]*std::round(d[k]/L[k]);
                 }
-                if ((pairs == 0 && image) || (pairs == 1 && !image)) continue;
                 const scalar overlap = r[i] + r[j] - d.norm();
                 const scalar relative = overlap/min(r[i], r[j]);
                 if (relative > tolerance)
@@ -789,27 +784,13 @@ void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>
     const fileName file(mesh_.time().timePath()/"particles");
     const overlapSummary start(findOverlaps(*system_, overlapTolerance_));
     if (!start.count) return;
-    const overlapSummary direct(findOverlaps(*system_, overlapTolerance_, 0));
-    if (!relaxOverlaps_ && !direct.count)
-    {
-        // Only across cyclic patches: seedParticles (as of this commit)
-        // can leave such pairs; warned, not stopped, until it is fixed
-        WarningInFunction
-            << start.count << " pairs of particles overlap across periodic (cyclic) boundaries"
-            << " by more than overlapTolerance " << overlapTolerance_ << " of the smaller radius in "
-            << file << "; largest overlap " << start.overlap << " m (" << start.relative
-            << " of the smaller radius), particle ids " << start.idA << " and " << start.idB << "." << nl
-            << "    Set relaxOverlaps true in constant/demProperties to push them apart before the run"
-            << nl << endl;
-        return;
-    }
     if (!relaxOverlaps_)
     {
         FatalErrorInFunction
-            << direct.count << " pairs of particles overlap by more than overlapTolerance "
+            << start.count << " pairs of particles overlap by more than overlapTolerance "
             << overlapTolerance_ << " of the smaller radius in " << file << ";" << nl
-            << "    largest overlap " << direct.overlap << " m (" << direct.relative
-            << " of the smaller radius), particle ids " << direct.idA << " and " << direct.idB << "." << nl
+            << "    largest overlap " << start.overlap << " m (" << start.relative
+            << " of the smaller radius), particle ids " << start.idA << " and " << start.idB << "." << nl
             << "    Move or remove them, seed again (seedParticles), raise overlapTolerance"
             << " (valid [0, 1]) or set relaxOverlaps true in constant/demProperties to push"
             << " them apart before the run" << exit(FatalError);

@@ -89,8 +89,6 @@ class demCloudImpl
     DynamicList<scalar> KOfId_;
     //- Fluid velocity at each particle for the last advance, by id
     DynamicList<vector> uFluidOfId_;
-    //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
-    bool frozen_;
     label nextId_;
 
     // Counters of particles crossing open boundaries
@@ -104,6 +102,8 @@ class demCloudImpl
     scalar clippedVolume_;
     //- Relative momentum imbalance of the last exchange
     scalar momentumImbalance_;
+    //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
+    bool frozen_;
 
     mutable vtk::seriesWriter series_;
 
@@ -127,10 +127,10 @@ class demCloudImpl
             label idA = -1, idB = -1;
             scalar overlap = 0, relative = 0;
         };
-        //  pairs: 0 direct, 1 across periodic boundaries only, 2 all
+        //  (minimum image along periodic axes)
         overlapSummary findOverlaps
         (
-            const dem::System<Dim>& system, scalar tolerance, int pairs = 2
+            const dem::System<Dim>& system, scalar tolerance
         ) const;
         //- Overlaps at start: stop, or push apart (relaxOverlaps)
         void checkOverlaps(const dem::SystemConfig<Dim>& config);
