@@ -12,6 +12,8 @@ on both velocities, and whether that difference is resolved by the
 seed-to-seed spread.
 """
 import csv
+import glob
+import os
 import sys
 from collections import defaultdict
 
@@ -20,7 +22,35 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 raw, out = sys.argv[1], sys.argv[2]
+work = sys.argv[3] if len(sys.argv) > 3 else os.path.dirname(os.path.abspath(raw))
 rows = [r for r in csv.DictReader(open(raw)) if r["sandVelocity"] not in ("", "sandVelocity")]
+
+
+def drift(r):
+    """Relative change of the sand velocity across the averaging window of
+    run r: mean of its last third against its first third. Large values mean
+    the setting had not reached its own steady state: its error is then a
+    lower bound."""
+    case = os.path.join(work, f"seed{r['seed']}", f"{r['axis']}-{r['setting']}")
+    if not os.path.isdir(case):
+        case = os.path.join(work, f"seed{r['seed']}", "default-tutorial")
+    files = sorted(glob.glob(os.path.join(case, "postProcessing/channelStats/*/channelStats*.dat")),
+                   key=os.path.getmtime)
+    if not files:
+        return float("nan")
+    t = [[float(x) for x in line.split()[:2]] for line in open(files[-1]) if not line.startswith("#")]
+    if not t:
+        return float("nan")
+    t = [v for v in t if v[0] >= t[-1][0] - float(avgTime) + 1e-9]
+    k = max(1, len(t)//3)
+    a = sum(v[1] for v in t[:k])/k
+    b = sum(v[1] for v in t[-k:])/k
+    return b/a - 1
+
+
+avgTime = os.environ.get("PARETO_AVG_TIME", "0.6")
+for r in rows:
+    r["drift"] = drift(r)
 axes = []
 by = defaultdict(list)
 for r in rows:
@@ -61,12 +91,13 @@ for (axis, setting), rs in by.items():
         seeds=n,
         sandSeedSpread=(max(sv) - min(sv)) / 2 / sand if n > 1 else float("nan"),
         fluidSeedSpread=(max(fv) - min(fv)) / 2 / fluid if n > 1 else float("nan"),
+        sandDrift=max((r["drift"] for r in rs), key=abs),
         nSubsteps=rs[0]["nSubsteps"], deltaT=rs[0]["deltaT"],
         demStepOverCritical=rs[0]["demStepOverCritical"]))
 results.sort(key=lambda d: (axes.index(d["axis"]), d["cpuSecondsPerSimSecond"]))
 
 keys = ["axis", "setting", "cpuSecondsPerSimSecond", "sandVelocity", "fluidVelocity",
-        "sandError", "fluidError", "reference", "seeds", "sandSeedSpread", "fluidSeedSpread",
+        "sandError", "fluidError", "reference", "seeds", "sandSeedSpread", "fluidSeedSpread", "sandDrift",
         "nSubsteps", "deltaT", "demStepOverCritical"]
 with open(f"{out}/results.csv", "w", newline="") as f:
     w = csv.writer(f)
@@ -131,6 +162,8 @@ for axis in axes:
         resolved = "" if d["reference"] == "1" or spread != spread else (
             " (below seed spread: not resolved)" if max(d["sandError"], d["fluidError"]) < spread
             else " (above seed spread)")
+        if abs(d["sandDrift"]) > 0.02:
+            resolved += f" [still drifting: {100*d['sandDrift']:+.1f} % across the window]"
         print(f"{axis:9s} {d['setting']:14s} cost {d['cpuSecondsPerSimSecond']:8.4g}  sand {d['sandVelocity']:.4g}"
               f" ({100*d['sandError']:.2f} %)  fluid {d['fluidVelocity']:.4g} ({100*d['fluidError']:.2f} %){resolved}")
     if cheapest:
