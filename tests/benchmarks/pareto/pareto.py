@@ -34,8 +34,8 @@ def drift(r):
     case = os.path.join(work, f"seed{r['seed']}", f"{r['axis']}-{r['setting']}")
     if not os.path.isdir(case):
         case = os.path.join(work, f"seed{r['seed']}", "default-tutorial")
-    files = sorted(glob.glob(os.path.join(case, "postProcessing/channelStats/*/channelStats*.dat")),
-                   key=os.path.getmtime)
+    # the sweep's own file (extend writes channelStats_<time>.dat beside it)
+    files = sorted(glob.glob(os.path.join(case, "postProcessing/channelStats/*/channelStats.dat")))
     if not files:
         return float("nan")
     t = [[float(x) for x in line.split()[:2]] for line in open(files[-1]) if not line.startswith("#")]
@@ -91,13 +91,15 @@ for (axis, setting), rs in by.items():
         seeds=n,
         sandSeedSpread=(max(sv) - min(sv)) / 2 / sand if n > 1 else float("nan"),
         fluidSeedSpread=(max(fv) - min(fv)) / 2 / fluid if n > 1 else float("nan"),
+        costMin=min(float(r["cpuSecondsPerSimSecond"]) for r in rs),
+        costMax=max(float(r["cpuSecondsPerSimSecond"]) for r in rs),
         sandDrift=max((r["drift"] for r in rs), key=abs),
         nSubsteps=rs[0]["nSubsteps"], deltaT=rs[0]["deltaT"],
         demStepOverCritical=rs[0]["demStepOverCritical"]))
 results.sort(key=lambda d: (axes.index(d["axis"]), d["cpuSecondsPerSimSecond"]))
 
 keys = ["axis", "setting", "cpuSecondsPerSimSecond", "sandVelocity", "fluidVelocity",
-        "sandError", "fluidError", "reference", "seeds", "sandSeedSpread", "fluidSeedSpread", "sandDrift",
+        "sandError", "fluidError", "reference", "seeds", "sandSeedSpread", "fluidSeedSpread", "sandDrift", "costMin", "costMax",
         "nSubsteps", "deltaT", "demStepOverCritical"]
 with open(f"{out}/results.csv", "w", newline="") as f:
     w = csv.writer(f)
@@ -132,6 +134,7 @@ for ax, key, name in ((panels[0], "sandError", "sand"), (panels[1], "fluidError"
         for d, (c, e) in zip(ds, pts):
             ax.loglog(c, e, markers.get(axis, "x"), color=f"C{k}", ms=8,
                       mfc="none" if d["reference"] == "1" else f"C{k}")
+            ax.plot([d["costMin"], d["costMax"]], [e, e], "-", color=f"C{k}", lw=0.8)  # seeds' cost range
             ax.annotate(d["setting"], (c, e), fontsize=7, xytext=(4, 3), textcoords="offset points")
         # the Pareto front of each axis (its settings against its reference)
         front = pareto(pts)
@@ -140,7 +143,7 @@ for ax, key, name in ((panels[0], "sandError", "sand"), (panels[1], "fluidError"
     ax.axhline(0.02, color="grey", lw=0.8, ls=":", label="2 %")
     if noise == noise:
         ax.axhline(max(noise, floor), color="red", lw=0.8, ls="-.", label="seed spread (default)")
-    ax.set_xlabel("CPU seconds per simulated second")
+    ax.set_xlabel("CPU seconds per simulated second (bar: range over seeds; shared VM)")
     ax.set_title(f"mean {name} velocity: relative error against each axis' reference")
     ax.grid(True, which="both", alpha=0.3)
 panels[0].set_ylabel(f"relative error (reference: hollow marker, drawn at {floor:g})")
@@ -164,7 +167,8 @@ for axis in axes:
             else " (above seed spread)")
         if abs(d["sandDrift"]) > 0.02:
             resolved += f" [still drifting: {100*d['sandDrift']:+.1f} % across the window]"
-        print(f"{axis:9s} {d['setting']:14s} cost {d['cpuSecondsPerSimSecond']:8.4g}  sand {d['sandVelocity']:.4g}"
+        print(f"{axis:9s} {d['setting']:14s} cost {d['cpuSecondsPerSimSecond']:6.3g}"
+              f" ({d['costMin']:.3g}-{d['costMax']:.3g})  sand {d['sandVelocity']:.4g}"
               f" ({100*d['sandError']:.2f} %)  fluid {d['fluidVelocity']:.4g} ({100*d['fluidError']:.2f} %){resolved}")
     if cheapest:
         print(f"  -> cheapest within 2 % of {refd['setting']}: {cheapest['setting']}"
