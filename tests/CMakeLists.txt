@@ -90,3 +90,9 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
 endforeach()
 # A run killed while writing: last complete time readable and restartable
 slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
+
+# Channel tutorials: Allrun -short in a temporary copy; channelStats.dat header
+# and rows (sand slower than the fluid), report lines, plots/channelStats.png, VTK indexes
+slurry_case_test(tutorial_channel2mm_short tutorials/run -c channel2mm)
+slurry_case_test(tutorial_channel4mm_short tutorials/run -c channel4mm)
+set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short PROPERTIES LABELS "case;tutorial")
