@@ -26,6 +26,19 @@ static scalar sphereVolume(scalar r)
     return 4.0/3.0*constant::mathematical::pi*r*r*r;
 }
 
+//- All of each sphere's volume in the cell of its centre
+static void centreCellVolume
+(
+    const UList<scalar>& radii, const labelUList& cells, scalarField& volume
+)
+{
+    volume = 0;
+    forAll(radii, i)
+    {
+        volume[cells[i]] += sphereVolume(radii[i]);
+    }
+}
+
 class centreCell : public porosityModel
 {
 public:
@@ -38,11 +51,7 @@ public:
         const labelUList& cells, const meshSearch&, scalarField& volume
     ) const
     {
-        volume = 0;
-        forAll(radii, i)
-        {
-            volume[cells[i]] += sphereVolume(radii[i]);
-        }
+        centreCellVolume(radii, cells, volume);
     }
 };
 
@@ -124,48 +133,12 @@ class diffusion : public porosityModel
 {
     scalar bandwidth_;
 
-public:
-    TypeName("diffusion");
+    //- Stable explicit diffusion step (D = 1) of this (static) mesh:
+    //  dt sum_f(|S_f|/delta_f) <= V/2 for every cell
+    scalar dtStable_;
 
-    diffusion(const dictionary& dict, const fvMesh& mesh)
-    :
-        porosityModel(mesh),
-        bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2))
+    scalar stableStep() const
     {
-        if (bandwidth_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "bandwidth " << bandwidth_ << " must be > 0 (smoothing"
-                << " length in particle diameters)" << exit(FatalIOError);
-        }
-    }
-
-    void solidVolume
-    (
-        const UList<point>& centres, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch& search,
-        scalarField& volume
-    ) const
-    {
-        centreCell(dictionary::null, mesh_)
-            .solidVolume(centres, radii, cells, search, volume);
-        if (radii.empty()) return;
-
-        // Diffuse the solid fraction for a time T with D = 1, so that the
-        // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
-        // with zero-flux walls: conservative to round-off.
-        const scalar d = 2*gAverage(scalarField(radii));
-        const scalar T = 0.5*sqr(bandwidth_*d);
-        volScalarField phi
-        (
-            IOobject("solidFraction", mesh_.time().timeName(), mesh_),
-            mesh_, dimensionedScalar(dimless, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        );
-        phi.primitiveFieldRef() = volume/mesh_.V();
-        phi.correctBoundaryConditions();
-
-        // Stable step: dt sum_f(|S_f|/delta_f) <= V for every cell
         scalarField coeffSum(mesh_.nCells(), Zero);
         const surfaceScalarField& dc = mesh_.deltaCoeffs();
         const surfaceScalarField& magSf = mesh_.magSf();
@@ -184,12 +157,55 @@ public:
                     dc.boundaryField()[patchi][i]*magSf.boundaryField()[patchi][i];
             }
         }
-        const scalar dtStable = 0.5*gMin(mesh_.V().field()/coeffSum);
-        const label nSteps = max(1, label(std::ceil(T/dtStable)));
-        const dimensionedScalar dt("dt", dimArea, T/nSteps);
+        return 0.5*gMin(mesh_.V().field()/coeffSum);
+    }
+
+public:
+    TypeName("diffusion");
+
+    diffusion(const dictionary& dict, const fvMesh& mesh)
+    :
+        porosityModel(mesh),
+        bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2)),
+        dtStable_(stableStep())
+    {
+        if (bandwidth_ <= 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "bandwidth " << bandwidth_ << " must be > 0 (smoothing"
+                << " length in particle diameters)" << exit(FatalIOError);
+        }
+    }
+
+    void solidVolume
+    (
+        const UList<point>&, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch&,
+        scalarField& volume
+    ) const
+    {
+        centreCellVolume(radii, cells, volume);
+        if (radii.empty()) return;
+
+        // Diffuse the solid fraction for a time T with D = 1, so that the
+        // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
+        // with zero-flux walls: conservative to round-off.
+        const scalar d = 2*gAverage(scalarField(radii));
+        const scalar T = 0.5*sqr(bandwidth_*d);
+        volScalarField phi
+        (
+            IOobject("solidFraction", mesh_.time().timeName(), mesh_),
+            mesh_, dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        phi.primitiveFieldRef() = volume/mesh_.V();
+        phi.correctBoundaryConditions();
+
+        const label nSteps = max(1, label(std::ceil(T/dtStable_)));
+        const scalar dt = T/nSteps;
         for (label s = 0; s < nSteps; ++s)
         {
-            phi.primitiveFieldRef() += dt.value()*fvc::laplacian(phi)().primitiveField();
+            phi.primitiveFieldRef() += dt*fvc::laplacian(phi)().primitiveField();
             phi.correctBoundaryConditions();
         }
         volume = phi.primitiveField()*mesh_.V();
