@@ -2,6 +2,7 @@
 # Unit tests of the DEM library (GoogleTest, seconds in total).
 
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 include(GoogleTest)
 
 add_executable(demUnitTests
@@ -14,7 +15,8 @@ add_executable(demUnitTests
     testCouplingApi.cpp
     testDragClosures.cpp
     testWalls.cpp
+    testDomainExchange.cpp
 )
-target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest)
+target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest Threads::Threads)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
 gtest_discover_tests(demUnitTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)

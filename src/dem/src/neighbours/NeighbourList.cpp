@@ -123,10 +123,12 @@ template<int Dim>
 void NeighbourList<Dim>::build(const Particles<Dim>& particles,
                                const std::vector<double>& reachRadius,
                                const PeriodicBox<Dim>& box,
-                               const std::vector<Wall<Dim>>& walls, double skin)
+                               const std::vector<Wall<Dim>>& walls, double skin,
+                               std::size_t owned)
 {
     const std::size_t n = particles.size();
     const auto& x = particles.position;
+    owned = std::min(owned, n);
 
     pairStart.assign(n + 1, 0);
     pairPartner.clear();
@@ -136,6 +138,12 @@ void NeighbourList<Dim>::build(const Particles<Dim>& particles,
     stencil.reserve(27);
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (i >= owned)
+        {
+            // A ghost's row: its pairs with owned particles are in theirs
+            pairStart[i + 1] = Index(pairPartner.size());
+            continue;
+        }
         const std::array<int, Dim> ci = cellCoordinates(x[i]);
         int axisCells[Dim][3];
         int axisCount[Dim];
@@ -176,14 +184,15 @@ void NeighbourList<Dim>::build(const Particles<Dim>& particles,
         pairStart[i + 1] = Index(pairPartner.size());
     }
     pairHistory.assign(pairPartner.size(), TangentialHistoryTraits<Dim>::zero());
-    buildWallPairs(particles, reachRadius, walls, skin);
+    buildWallPairs(particles, reachRadius, walls, skin, owned);
     referencePosition = x;
 }
 
 template<int Dim>
 void NeighbourList<Dim>::buildWallPairs(const Particles<Dim>& particles,
                                         const std::vector<double>& reachRadius,
-                                        const std::vector<Wall<Dim>>& walls, double skin)
+                                        const std::vector<Wall<Dim>>& walls, double skin,
+                                        std::size_t owned)
 {
     wallParticle.clear();
     wallIndex.clear();
@@ -192,7 +201,6 @@ void NeighbourList<Dim>::buildWallPairs(const Particles<Dim>& particles,
         wallHistory.clear();
         return;
     }
-    const std::size_t n = particles.size();
     double largestReach = 0.0;
     for (double r : reachRadius) largestReach = std::max(largestReach, r);
     const double margin = largestReach + skin;
@@ -237,7 +245,7 @@ void NeighbourList<Dim>::buildWallPairs(const Particles<Dim>& particles,
         }
     }
 
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < owned; ++i)
     {
         const Vec<Dim>& xi = particles.position[i];
         const double cutoff = reachRadius[i] + skin;

@@ -38,28 +38,44 @@ Index System<Dim>::addParticle(ParticleId id, const Vector& position, const Vect
     if (apparentRadius < radius) apparentRadius = radius;
     const double mass = density*sphereVolume(radius);
     Particles<Dim>& p = particles_;
-    p.id.push_back(id);
-    p.radius.push_back(radius);
-    p.apparentRadius.push_back(apparentRadius);
-    p.inverseMass.push_back(1.0/mass);
-    p.inverseInertia.push_back(1.0/sphereInertia(mass, radius));
+    const Index i = insertOwned();
+    p.id[i] = id;
+    p.radius[i] = radius;
+    p.apparentRadius[i] = apparentRadius;
+    p.inverseMass[i] = 1.0/mass;
+    p.inverseInertia[i] = 1.0/sphereInertia(mass, radius);
     Vector x = position;
     box_.wrap(x);
-    p.position.push_back(x);
-    p.velocity.push_back(velocity);
-    p.force.push_back(Vector::Zero());
-    p.angularVelocity.push_back(SpinTraits<Dim>::zero());
-    p.torque.push_back(SpinTraits<Dim>::zero());
-    if (p.hasFluidForces())
-    {
-        p.dragCoefficient.push_back(0.0);
-        p.fluidVelocity.push_back(Vector::Zero());
-        p.externalForce.push_back(Vector::Zero());
-        p.dragImpulse.push_back(Vector::Zero());
-    }
+    p.position[i] = x;
+    p.velocity[i] = velocity;
     listValid_ = false;
     forcesValid_ = false;
-    return Index(p.size() - 1);
+    return i;
+}
+
+template<int Dim>
+Index System<Dim>::insertOwned()
+{
+    // A zero entry at the end of every array, moved in front of the ghosts
+    Particles<Dim>& p = particles_;
+    const std::size_t at = size();
+    p.forEachArray([&](auto& array) {
+        array.emplace_back();
+        std::rotate(array.begin() + at, array.end() - 1, array.end());
+    });
+    p.force[at] = Vector::Zero();
+    p.angularVelocity[at] = SpinTraits<Dim>::zero();
+    p.torque[at] = SpinTraits<Dim>::zero();
+    if (p.hasFluidForces())
+    {
+        p.dragCoefficient[at] = 0.0;
+        p.fluidVelocity[at] = Vector::Zero();
+        p.externalForce[at] = Vector::Zero();
+        p.dragImpulse[at] = Vector::Zero();
+    }
+    for (Index& current : listToCurrent_)
+        if (current != NeighbourList<Dim>::invalidIndex && current >= at) ++current;
+    return Index(at);
 }
 
 template<int Dim>
@@ -88,9 +104,9 @@ std::size_t System<Dim>::removeParticles(const std::vector<std::size_t>& indices
     std::size_t count = 0;
     for (std::size_t i : indices)
     {
-        if (i >= remove.size())
+        if (i >= size())
             throw std::out_of_range("removeParticles: index " + std::to_string(i)
-                                    + " >= particle count " + std::to_string(remove.size()));
+                                    + " >= particle count " + std::to_string(size()));
         if (!remove[i]) { remove[i] = 1; ++count; }
     }
     if (count > 0) eraseMarked(remove);
@@ -103,7 +119,7 @@ std::size_t System<Dim>::removeParticlesById(const std::vector<ParticleId>& ids)
     std::vector<ParticleId> wanted(ids);
     std::sort(wanted.begin(), wanted.end());
     std::vector<std::size_t> indices;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (std::size_t i = 0; i < size(); ++i)
         if (std::binary_search(wanted.begin(), wanted.end(), particles_.id[i])) indices.push_back(i);
     return removeParticles(indices);
 }
@@ -111,28 +127,31 @@ std::size_t System<Dim>::removeParticlesById(const std::vector<ParticleId>& ids)
 template<int Dim>
 std::size_t System<Dim>::indexOf(ParticleId id) const
 {
-    const auto found = std::find(particles_.id.begin(), particles_.id.end(), id);
-    return std::size_t(found - particles_.id.begin());
+    const auto end = particles_.id.begin() + std::ptrdiff_t(size());
+    return std::size_t(std::find(particles_.id.begin(), end, id) - particles_.id.begin());
 }
 
 template<int Dim>
 void System<Dim>::setVelocity(std::size_t i, const Vector& velocity)
 {
-    particles_.velocity.at(i) = velocity;
+    if (i >= size()) throw std::out_of_range("setVelocity: bad index");
+    particles_.velocity[i] = velocity;
 }
 
 template<int Dim>
 void System<Dim>::setAngularVelocity(std::size_t i, const Spin<Dim>& omega)
 {
-    particles_.angularVelocity.at(i) = omega;
+    if (i >= size()) throw std::out_of_range("setAngularVelocity: bad index");
+    particles_.angularVelocity[i] = omega;
 }
 
 template<int Dim>
 void System<Dim>::setPosition(std::size_t i, const Vector& position)
 {
+    if (i >= size()) throw std::out_of_range("setPosition: bad index");
     Vector x = position;
     box_.wrap(x);
-    particles_.position.at(i) = x;
+    particles_.position[i] = x;
     listValid_ = false;
     forcesValid_ = false;
 }
@@ -152,7 +171,7 @@ template<int Dim>
 void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient,
                                 const Vector& fluidVelocity, const Vector& externalForce)
 {
-    if (i >= particles_.size()) throw std::out_of_range("setFluidForce: bad index");
+    if (i >= size()) throw std::out_of_range("setFluidForce: bad index");
     if (!(dragCoefficient >= 0.0))
         throw std::invalid_argument("setFluidForce: drag coefficient must be >= 0");
     ensureFluidArrays();
@@ -164,8 +183,9 @@ void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient,
 template<int Dim>
 typename System<Dim>::Vector System<Dim>::averageDragForce(std::size_t i) const
 {
+    if (i >= size()) throw std::out_of_range("averageDragForce: bad index");
     if (!particles_.hasFluidForces() || dragTime_ == 0.0) return Vector::Zero();
-    return particles_.dragImpulse.at(i)/dragTime_;
+    return particles_.dragImpulse[i]/dragTime_;
 }
 
 template<int Dim>
@@ -249,7 +269,7 @@ typename System<Dim>::Vector System<Dim>::bodyForce(std::size_t i) const
 template<int Dim>
 void System<Dim>::computeForces(double dt)
 {
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (std::size_t i = 0; i < size(); ++i)
     {
         particles_.force[i] = bodyForce(i);
         particles_.torque[i] = SpinTraits<Dim>::zero();
@@ -272,7 +292,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     // outside the contact loop): kick, drift, the skin check, and the
     // reset of the forces to the body force for the next evaluation.
     Particles<Dim>& p = particles_;
-    const std::size_t n = p.size();
+    const std::size_t n = size(); // ghosts are not integrated
     const bool fluid = p.hasFluidForces();
     const bool periodic = box_.anyPeriodic();
     // Settings in locals: stores into the particle arrays could alias the
@@ -325,7 +345,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
 template<int Dim>
 TimeStepLimit System<Dim>::criticalTimeStep() const
 {
-    const std::size_t n = particles_.size();
+    const std::size_t n = size();
     if (n == 0) return {std::numeric_limits<double>::infinity(), "no particles"};
     std::size_t lightest = 0;
     for (std::size_t i = 1; i < n; ++i)
@@ -340,11 +360,25 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (!(dtFluid > 0.0) || nSubsteps < 1)
         throw std::invalid_argument("advance: need dtFluid > 0 and nSubsteps >= 1");
     const double dt = dtFluid/nSubsteps;
-    const TimeStepLimit limit = criticalTimeStep();
+    TimeStepLimit limit = criticalTimeStep();
+    if (exchange_)
+    {
+        // Every process refuses, or none does
+        const double global = exchange_->minimum(limit.criticalStep);
+        if (global < limit.criticalStep)
+            limit = {global, "contact or lubrication of a particle on another process"};
+    }
     if (dt > limit.criticalStep) throw UnstableTimeStep(dt, limit);
     if (particles_.hasFluidForces())
         std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
-    if (!listValid_) rebuild();
+    if (exchange_)
+    {
+        // As one system: a change anywhere rebuilds (and re-evaluates) all
+        if (exchange_->any(!listValid_)) redistribute();
+        else refreshGhosts();
+        if (exchange_->any(!forcesValid_)) forcesValid_ = false;
+    }
+    else if (!listValid_) rebuild();
     if (!forcesValid_)
     {
         computeForces(0.0); // evaluate only: the history must not advance
@@ -358,7 +392,14 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     for (int s = 0; s < nSubsteps; ++s)
     {
         // The rebuild re-sorts the body forces set by kickDrift with the rest.
-        if (moved2 > rebuildDistance2) rebuild();
+        bool rebuildNow = moved2 > rebuildDistance2;
+        if (exchange_)
+        {
+            rebuildNow = exchange_->any(rebuildNow);
+            if (rebuildNow) redistribute();
+            else refreshGhosts();
+        }
+        else if (rebuildNow) rebuild();
         addContactForces(dt);
         time_ += dt;
         if (s + 1 < nSubsteps) moved2 = kickDrift(dt, dt, true);
@@ -366,6 +407,197 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     }
     dragTime_ = dtFluid;
     for (Vector& x : particles_.position) box_.wrap(x);
+}
+
+// ---- domain decomposition ---------------------------------------------------
+
+template<int Dim>
+void System<Dim>::setDomainExchange(DomainExchange<Dim>* exchange)
+{
+    if (exchange && !(config_.skin > 0.0))
+        throw std::invalid_argument("setDomainExchange: a distributed System needs an explicit"
+                                    " skin (SystemConfig::skin > 0, the same on every process)");
+    if (!exchange) dropGhosts();
+    exchange_ = exchange;
+    listValid_ = false;
+}
+
+template<int Dim>
+void System<Dim>::dropGhosts()
+{
+    if (ghosts_ == 0) return;
+    const std::size_t n = size();
+    particles_.forEachArray([n](auto& array) { array.resize(n); });
+    ghosts_ = 0;
+    for (Index& current : listToCurrent_)
+        if (current != NeighbourList<Dim>::invalidIndex && current >= n)
+            current = NeighbourList<Dim>::invalidIndex;
+    listValid_ = false;
+}
+
+template<int Dim>
+void System<Dim>::appendGhost(const GhostParticle<Dim>& g)
+{
+    Particles<Dim>& p = particles_;
+    p.forEachArray([](auto& array) { array.emplace_back(); });
+    const std::size_t k = p.size() - 1;
+    p.id[k] = g.id;
+    p.radius[k] = g.radius;
+    p.apparentRadius[k] = g.apparentRadius;
+    p.inverseMass[k] = g.inverseMass;
+    p.inverseInertia[k] = g.inverseInertia;
+    p.position[k] = g.state.position;
+    box_.wrap(p.position[k]);
+    p.velocity[k] = g.state.velocity;
+    p.angularVelocity[k] = g.state.angularVelocity;
+    p.force[k] = Vector::Zero();
+    p.torque[k] = SpinTraits<Dim>::zero();
+    if (p.hasFluidForces())
+    {
+        p.dragCoefficient[k] = 0.0;
+        p.fluidVelocity[k] = Vector::Zero();
+        p.externalForce[k] = Vector::Zero();
+        p.dragImpulse[k] = Vector::Zero();
+    }
+    ++ghosts_;
+}
+
+template<int Dim>
+void System<Dim>::refreshGhosts()
+{
+    std::vector<GhostState<Dim>> states(ghosts_);
+    exchange_->updateGhosts(*this, states);
+    if (states.size() != ghosts_)
+        throw std::logic_error("DomainExchange::updateGhosts gave " + std::to_string(states.size())
+                               + " ghost states for " + std::to_string(ghosts_) + " ghosts");
+    Particles<Dim>& p = particles_;
+    const std::size_t owned = size();
+    for (std::size_t g = 0; g < ghosts_; ++g)
+    {
+        p.position[owned + g] = states[g].position;
+        box_.wrap(p.position[owned + g]);
+        p.velocity[owned + g] = states[g].velocity;
+        p.angularVelocity[owned + g] = states[g].angularVelocity;
+    }
+}
+
+template<int Dim>
+ParticleRecord<Dim> System<Dim>::particleRecord(std::size_t i) const
+{
+    if (i >= size()) throw std::out_of_range("particleRecord: bad index");
+    const Particles<Dim>& p = particles_;
+    ParticleRecord<Dim> r;
+    r.id = p.id[i];
+    r.radius = p.radius[i];
+    r.apparentRadius = p.apparentRadius[i];
+    r.inverseMass = p.inverseMass[i];
+    r.inverseInertia = p.inverseInertia[i];
+    r.position = p.position[i];
+    r.velocity = p.velocity[i];
+    r.force = p.force[i];
+    r.angularVelocity = p.angularVelocity[i];
+    r.torque = p.torque[i];
+    if (p.hasFluidForces())
+    {
+        r.dragCoefficient = p.dragCoefficient[i];
+        r.fluidVelocity = p.fluidVelocity[i];
+        r.externalForce = p.externalForce[i];
+        r.dragImpulse = p.dragImpulse[i];
+    }
+    return r;
+}
+
+template<int Dim>
+void System<Dim>::redistribute()
+{
+    if (!exchange_)
+    {
+        rebuild();
+        return;
+    }
+    // Migration keeps each particle's force (body force mid-step, the full
+    // force between advances): only the list and the ghosts are new
+    const bool forcesWereValid = forcesValid_;
+    std::vector<ContactHistoryRecord> history = exportContactHistory();
+    history.insert(history.end(), pendingHistory_.begin(), pendingHistory_.end());
+    pendingHistory_.clear();
+    dropGhosts();
+    Particles<Dim>& p = particles_;
+    for (std::size_t i = 0; i < size(); ++i) box_.wrap(p.position[i]);
+
+    Migration<Dim> migration;
+    exchange_->migrate(*this, history, migration);
+    std::vector<char> remove(p.size(), 0);
+    for (std::size_t i : migration.leaving)
+    {
+        if (i >= size())
+            throw std::out_of_range("DomainExchange::migrate: leaving index " + std::to_string(i)
+                                    + " >= particle count " + std::to_string(size()));
+        remove[i] = 1;
+    }
+    if (!migration.leaving.empty()) eraseMarked(remove);
+    for (const ParticleRecord<Dim>& r : migration.arriving)
+    {
+        const Index i = insertOwned();
+        p.id[i] = r.id;
+        p.radius[i] = r.radius;
+        p.apparentRadius[i] = r.apparentRadius;
+        p.inverseMass[i] = r.inverseMass;
+        p.inverseInertia[i] = r.inverseInertia;
+        p.position[i] = r.position;
+        box_.wrap(p.position[i]);
+        p.velocity[i] = r.velocity;
+        p.force[i] = r.force;
+        p.angularVelocity[i] = r.angularVelocity;
+        p.torque[i] = r.torque;
+        const bool fluid = r.dragCoefficient != 0.0 || r.fluidVelocity != Vector::Zero()
+                        || r.externalForce != Vector::Zero() || r.dragImpulse != Vector::Zero();
+        if (fluid) ensureFluidArrays();
+        if (p.hasFluidForces())
+        {
+            p.dragCoefficient[i] = r.dragCoefficient;
+            p.fluidVelocity[i] = r.fluidVelocity;
+            p.externalForce[i] = r.externalForce;
+            p.dragImpulse[i] = r.dragImpulse;
+        }
+    }
+    history.insert(history.end(), migration.arrivingHistory.begin(), migration.arrivingHistory.end());
+
+    // Owned particles re-sorted in cell order before the ghosts are made:
+    // the exchange keeps their indices until the next rebuild
+    const double skinLength = skin();
+    auto reachOf = [&] {
+        double largestReach = 0.0;
+        for (double r : reachRadius()) largestReach = std::max(largestReach, r);
+        return 2.0*largestReach + skinLength;
+    };
+    neighbours_ = NeighbourList<Dim>();
+    if (config_.sortParticles && size() > 1)
+    {
+        neighbours_.bin(p.position, box_, reachOf());
+        const std::vector<Index>& order = neighbours_.cellOrder();
+        const std::size_t owned = size();
+        p.forEachArray([&](auto& array) {
+            auto sorted = array;
+            for (std::size_t k = 0; k < owned; ++k) sorted[k] = array[order[k]];
+            array.swap(sorted);
+        });
+    }
+
+    std::vector<GhostParticle<Dim>> ghosts;
+    exchange_->makeGhosts(*this, ghosts);
+    for (const GhostParticle<Dim>& g : ghosts) appendGhost(g);
+
+    // The list over owned particles and ghosts (in the exchange's order)
+    const std::size_t owned = size(), n = p.size();
+    neighbours_.bin(p.position, box_, reachOf());
+    neighbours_.build(p, reachRadius(), box_, config_.walls, skinLength, owned);
+    listToCurrent_.resize(n);
+    std::iota(listToCurrent_.begin(), listToCurrent_.end(), Index(0));
+    listValid_ = true;
+    ++builds_;
+    applyHistory(history);
+    forcesValid_ = forcesWereValid;
 }
 
 template class System<2>;

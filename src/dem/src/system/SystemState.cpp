@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 namespace slurry::dem {
@@ -64,7 +65,7 @@ std::vector<int> System<Dim>::contactsPerParticle() const
             if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
             {
                 ++count[i];
-                ++count[j];
+                if (j < size()) ++count[j]; // not a ghost
             }
         }
     for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
@@ -79,19 +80,26 @@ std::vector<int> System<Dim>::contactsPerParticle() const
 template<int Dim>
 ContactCounts System<Dim>::contactCounts() const
 {
+    // A pair with a ghost is counted by the process owning the lower id,
+    // so that counts summed over processes are those of the whole system
     ContactCounts counts;
     if (!listValid_) return counts;
-    const std::vector<int> perParticle = contactsPerParticle();
-    std::size_t total = 0;
-    for (int c : perParticle) total += std::size_t(c);
     const Particles<Dim>& p = particles_;
+    for (std::size_t i = 0; i < size(); ++i)
+        for (Index k = neighbours_.pairStart[i]; k < neighbours_.pairStart[i + 1]; ++k)
+        {
+            const Index j = neighbours_.pairPartner[k];
+            if (j >= size() && p.id[j] < p.id[i]) continue;
+            const double touch = p.radius[i] + p.radius[j];
+            if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
+                ++counts.particleParticle;
+        }
     for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
     {
         const Index i = neighbours_.wallParticle[k];
         const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], p.position[i]);
         if ((p.position[i] - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
     }
-    counts.particleParticle = (total - counts.particleWall)/2;
     return counts;
 }
 
@@ -121,23 +129,32 @@ std::size_t System<Dim>::memoryBytes() const
 template<int Dim>
 std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
 {
+    // From the last list, also when particles were added or removed since
+    // (listToCurrent_ maps its indices to the current ones)
     using Traits = TangentialHistoryTraits<Dim>;
+    constexpr Index invalid = NeighbourList<Dim>::invalidIndex;
     std::vector<ContactHistoryRecord> records;
-    if (!listValid_) return records;
+    const std::size_t rows = neighbours_.pairStart.empty() ? 0 : neighbours_.pairStart.size() - 1;
+    if (rows == 0 || listToCurrent_.size() != rows) return records;
     const auto& ids = particles_.id;
-    for (std::size_t i = 0; i + 1 < neighbours_.pairStart.size(); ++i)
-        for (Index k = neighbours_.pairStart[i]; k < neighbours_.pairStart[i + 1]; ++k)
+    for (std::size_t a = 0; a < rows; ++a)
+    {
+        const Index i = listToCurrent_[a];
+        if (i == invalid) continue;
+        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k)
         {
-            if (Traits::isZero(neighbours_.pairHistory[k])) continue;
-            ContactHistoryRecord r{ids[i], ids[neighbours_.pairPartner[k]], false, {}};
+            const Index j = listToCurrent_[neighbours_.pairPartner[k]];
+            if (j == invalid || Traits::isZero(neighbours_.pairHistory[k])) continue;
+            ContactHistoryRecord r{ids[i], ids[j], false, {}};
             storeStretch(neighbours_.pairHistory[k], r.stretch);
             records.push_back(r);
         }
+    }
     for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
     {
-        if (Traits::isZero(neighbours_.wallHistory[k])) continue;
-        ContactHistoryRecord r{ids[neighbours_.wallParticle[k]],
-                               std::int64_t(neighbours_.wallIndex[k]), true, {}};
+        const Index i = listToCurrent_[neighbours_.wallParticle[k]];
+        if (i == invalid || Traits::isZero(neighbours_.wallHistory[k])) continue;
+        ContactHistoryRecord r{ids[i], std::int64_t(neighbours_.wallIndex[k]), true, {}};
         storeStretch(neighbours_.wallHistory[k], r.stretch);
         records.push_back(r);
     }
@@ -147,31 +164,52 @@ std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
 template<int Dim>
 void System<Dim>::importContactHistory(const std::vector<ContactHistoryRecord>& records)
 {
-    using Traits = TangentialHistoryTraits<Dim>;
+    if (exchange_)
+    {
+        // Partners may be ghosts that only the next rebuild brings
+        pendingHistory_.insert(pendingHistory_.end(), records.begin(), records.end());
+        listValid_ = false;
+        return;
+    }
     if (!listValid_) rebuild();
-    // id -> index through a sorted table (deterministic, no hashing).
-    std::vector<std::pair<ParticleId, Index>> table(size());
-    for (std::size_t i = 0; i < size(); ++i) table[i] = {particles_.id[i], Index(i)};
+    applyHistory(records);
+}
+
+template<int Dim>
+void System<Dim>::applyHistory(const std::vector<ContactHistoryRecord>& records)
+{
+    using Traits = TangentialHistoryTraits<Dim>;
+    constexpr Index invalid = NeighbourList<Dim>::invalidIndex;
+    // id -> index through a sorted table (deterministic, no hashing),
+    // owned particles and ghosts
+    const std::size_t n = particles_.size();
+    std::vector<std::pair<ParticleId, Index>> table(n);
+    for (std::size_t i = 0; i < n; ++i) table[i] = {particles_.id[i], Index(i)};
     std::sort(table.begin(), table.end());
     auto find = [&table](ParticleId id) {
         auto it = std::lower_bound(table.begin(), table.end(), std::make_pair(id, Index(0)));
-        return (it != table.end() && it->first == id) ? it->second : NeighbourList<Dim>::invalidIndex;
+        return (it != table.end() && it->first == id) ? it->second : invalid;
     };
+    // Wall pairs are grouped by particle
+    std::vector<Index> firstWallPair(n + 1, Index(neighbours_.wallParticle.size()));
+    for (std::size_t m = neighbours_.wallParticle.size(); m-- > 0;)
+        firstWallPair[neighbours_.wallParticle[m]] = Index(m);
     for (const ContactHistoryRecord& r : records)
     {
         const Index i = find(r.particle);
-        if (i == NeighbourList<Dim>::invalidIndex) continue;
+        if (i == invalid) continue;
         TangentialHistory<Dim> stretch;
         loadStretch(r.stretch, stretch);
         if (r.isWall)
         {
-            for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
-                if (neighbours_.wallParticle[k] == i && std::int64_t(neighbours_.wallIndex[k]) == r.partner)
+            for (std::size_t k = firstWallPair[i];
+                 k < neighbours_.wallParticle.size() && neighbours_.wallParticle[k] == i; ++k)
+                if (std::int64_t(neighbours_.wallIndex[k]) == r.partner)
                     neighbours_.wallHistory[k] = stretch;
             continue;
         }
         const Index j = find(r.partner);
-        if (j == NeighbourList<Dim>::invalidIndex) continue;
+        if (j == invalid) continue;
         const Index lo = std::min(i, j), hi = std::max(i, j);
         for (Index k = neighbours_.pairStart[lo]; k < neighbours_.pairStart[lo + 1]; ++k)
             if (neighbours_.pairPartner[k] == hi)
@@ -182,21 +220,26 @@ void System<Dim>::importContactHistory(const std::vector<ContactHistoryRecord>& 
 template<int Dim>
 SystemState<Dim> System<Dim>::exportState() const
 {
+    // Owned particles only; with ghosts (a distributed System) the list is
+    // not this state's alone, so no reference positions: an import rebuilds
     const Particles<Dim>& p = particles_;
+    const auto n = std::ptrdiff_t(size());
+    auto owned = [n](const auto& array) { return std::decay_t<decltype(array)>(array.begin(), array.begin() + n); };
     SystemState<Dim> s;
     s.time = time_;
-    s.id = p.id;
-    s.radius = p.radius;
-    s.apparentRadius = p.apparentRadius;
-    s.inverseMass = p.inverseMass;
-    s.inverseInertia = p.inverseInertia;
-    s.position = p.position;
-    s.velocity = p.velocity;
-    s.force = p.force;
-    s.angularVelocity = p.angularVelocity;
-    s.torque = p.torque;
-    s.forcesValid = forcesValid_ && listValid_;
-    if (listValid_) s.referencePosition = neighbours_.referencePosition;
+    s.id = owned(p.id);
+    s.radius = owned(p.radius);
+    s.apparentRadius = owned(p.apparentRadius);
+    s.inverseMass = owned(p.inverseMass);
+    s.inverseInertia = owned(p.inverseInertia);
+    s.position = owned(p.position);
+    s.velocity = owned(p.velocity);
+    s.force = owned(p.force);
+    s.angularVelocity = owned(p.angularVelocity);
+    s.torque = owned(p.torque);
+    const bool ownList = listValid_ && ghosts_ == 0 && !exchange_;
+    s.forcesValid = forcesValid_ && ownList;
+    if (ownList) s.referencePosition = neighbours_.referencePosition;
     s.contacts = exportContactHistory();
     return s;
 }
@@ -206,6 +249,7 @@ void System<Dim>::importState(const SystemState<Dim>& s)
 {
     Particles<Dim>& p = particles_;
     p = Particles<Dim>();
+    ghosts_ = 0;
     p.id = s.id;
     p.radius = s.radius;
     p.apparentRadius = s.apparentRadius;
@@ -222,7 +266,7 @@ void System<Dim>::importState(const SystemState<Dim>& s)
     neighbours_ = NeighbourList<Dim>();
     listValid_ = false;
     forcesValid_ = false;
-    if (s.referencePosition.size() == p.size() && s.forcesValid)
+    if (!exchange_ && s.referencePosition.size() == p.size() && s.forcesValid)
     {
         // Rebuild the list exactly as it was: from the positions it was
         // built at, in the same (already cell-sorted, so kept) order.

@@ -37,8 +37,11 @@ public:
     // Builds the pair and wall-pair lists from the current binning (which
     // must be of these positions, in this order), with zero history. Pairs
     // closer than reachRadius_i + reachRadius_j + skin are listed.
+    // Particles from index owned on are ghosts: listed only in pairs with
+    // an owned particle (their own rows stay empty), never with walls.
     void build(const Particles<Dim>& particles, const std::vector<double>& reachRadius,
-               const PeriodicBox<Dim>& box, const std::vector<Wall<Dim>>& walls, double skin);
+               const PeriodicBox<Dim>& box, const std::vector<Wall<Dim>>& walls, double skin,
+               std::size_t owned = ~std::size_t(0));
 
     // Copies history from a previous list; previousToCurrent maps the
     // particle indices of that list to the current ones (invalidIndex:
@@ -74,7 +77,7 @@ private:
     // Distinct neighbouring cell coordinates along one axis.
     int axisNeighbours(int axis, int c, bool periodic, int out[3]) const;
     void buildWallPairs(const Particles<Dim>& particles, const std::vector<double>& reachRadius,
-                        const std::vector<Wall<Dim>>& walls, double skin);
+                        const std::vector<Wall<Dim>>& walls, double skin, std::size_t owned);
 };
 
 } // namespace slurry::dem

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "slurryDem/neighbours/NeighbourList.hpp"
+#include "slurryDem/system/DomainExchange.hpp"
 #include "slurryDem/particles/Particles.hpp"
 #include "slurryDem/system/ForceKernel.hpp"
 #include "slurryDem/system/SystemConfig.hpp"
@@ -72,7 +73,10 @@ public:
     // The same by id; ids not present are ignored.
     std::size_t removeParticlesById(const std::vector<ParticleId>& ids);
 
-    std::size_t size() const { return particles_.size(); }
+    // Owned particles (in a distributed System ghosts follow them in the
+    // arrays below: positions()[size() + g] is ghost g).
+    std::size_t size() const { return particles_.size() - ghosts_; }
+    std::size_t ghostCount() const { return ghosts_; }
     const std::vector<ParticleId>& ids() const { return particles_.id; }
     const std::vector<Vector>& positions() const { return particles_.position; }
     const std::vector<Vector>& velocities() const { return particles_.velocity; }
@@ -81,7 +85,7 @@ public:
     const std::vector<double>& apparentRadii() const { return particles_.apparentRadius; }
     double particleVolume(std::size_t i) const { return sphereVolume(particles_.radius[i]); }
     double particleMass(std::size_t i) const { return 1.0/particles_.inverseMass[i]; }
-    // Index of a particle id (linear search), or size() if absent.
+    // Index of an owned particle id (linear search), or size() if absent.
     std::size_t indexOf(ParticleId id) const;
 
     // Set-up and tests: change a particle's velocity / angular velocity.
@@ -125,8 +129,23 @@ public:
     // with the same config; the following advance matches bitwise.
     void importState(const SystemState<Dim>& state);
     std::vector<ContactHistoryRecord> exportContactHistory() const;
-    // Sets the stretch of listed contacts present in the current list.
+    // Sets the stretch of listed contacts present in the current list
+    // (distributed: of those present after the next rebuild).
     void importContactHistory(const std::vector<ContactHistoryRecord>& records);
+
+    // ---- domain decomposition (see DomainExchange.hpp) -------------------
+    // Makes this System one part of a distributed one: advance() then
+    // calls the exchange (collectively) to migrate particles and to keep
+    // ghosts current. Not owned; nullptr detaches (ghosts are dropped).
+    // Needs an explicit skin (config.skin > 0), the same on every process.
+    void setDomainExchange(DomainExchange<Dim>* exchange);
+    // Collective: migrate, make ghosts and rebuild the neighbour list now
+    // (advance does it when needed; the caller, after changing particles
+    // or to locate them). Owned indices change. Without an exchange: a
+    // plain rebuild.
+    void redistribute();
+    // All an owned particle carries when it migrates.
+    ParticleRecord<Dim> particleRecord(std::size_t i) const;
 
 private:
     SystemConfig<Dim> config_;
@@ -142,6 +161,11 @@ private:
     double time_ = 0.0;
     double dragTime_ = 0.0;
     std::size_t builds_ = 0;
+    // Ghosts at the end of the particle arrays; the exchange, if any
+    std::size_t ghosts_ = 0;
+    DomainExchange<Dim>* exchange_ = nullptr;
+    // Contact history to apply at the next (distributed) rebuild
+    std::vector<ContactHistoryRecord> pendingHistory_;
 
     double skin() const;
     const std::vector<double>& reachRadius() const;
@@ -155,6 +179,15 @@ private:
     double kickDrift(double kickTime, double driftTime, bool resetForces);
     void ensureFluidArrays();
     void eraseMarked(const std::vector<char>& remove);
+    // Appends an owned particle (before the ghosts, if any)
+    Index insertOwned();
+    void dropGhosts();
+    void appendGhost(const GhostParticle<Dim>& ghost);
+    // Ghost states from the exchange (substeps without a rebuild)
+    void refreshGhosts();
+    // Sets the history of the listed contacts present in the current
+    // (valid) list; particles by id, owned or ghost.
+    void applyHistory(const std::vector<ContactHistoryRecord>& records);
 };
 
 } // namespace slurry::dem
