@@ -85,7 +85,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         overlapping overlappingRelaxed outsideMesh stepAboveCritical meshNotOneCellThick
         noWallPatches particlesMissing particlesTruncated particlesGarbage
         restartParticlesTruncated restartParticlesGarbage particleNaNVelocity
-        particleRunawayVelocity divergingRun)
+        particleRunawayVelocity divergingRun dragCouplingUnknown)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable
@@ -100,6 +100,7 @@ set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short PROPERT
 # Where methods fail (issue 9): each provocation finishes finite or stops
 # with a clear message; never runs on with NaN
 foreach(row lubricationGapToZero cellsSmallerThanGrains largeFluidStep
-        hertzStepAboveCritical demStepAboveCritical veryHighPressure)
+        explicitLargeFluidStep hertzStepAboveCritical demStepAboveCritical
+        veryHighPressure)
     slurry_case_test(stability_${row} stability/run ${row})
 endforeach()

@@ -13,7 +13,12 @@ Description
          K (u_f - v) with the particle velocity of every substep, exactly
          integrated, so a fluid step above the particle response time m/K
          stays stable at dense packing), and the explicit fluid forces:
-         pressure gradient -V_p grad(p) and V_p G (model A);
+         pressure gradient -V_p grad(p) and V_p G (model A). With
+         dragCoupling explicit (couplingProperties) the drag K (u_f - v)
+         of the start of the fluid step is held as a force instead, and
+         the fluid gets it all as an explicit source; a divergence of this
+         scheme (deltaT above twice the mixture response time) stops the
+         run naming the particle and the settings;
       2. advances the DEM by nSubsteps;
       3. locates the particles; those that left through an open patch are
          removed and counted, or re-injected at the inlet (recycleOutflow);

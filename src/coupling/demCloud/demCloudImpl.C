@@ -204,19 +204,83 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
     const auto& x = system_->positions();
     const auto& v = system_->velocities();
     const auto& r = system_->radii();
+    if (explicitDrag_ && dragOfId_.size() != KOfId_.size())
+    {
+        dragOfId_.setSize(KOfId_.size(), Zero);
+        slipOfId_.setSize(KOfId_.size(), Zero);
+        flipsOfId_.setSize(KOfId_.size(), 0);
+    }
+    const scalar dt = mesh_.time().deltaTValue();
+    explicitRatio_ = 0;
     for (std::size_t i = 0; i < system_->size(); ++i)
     {
         const label c = cellOfId_[ids[i]];
         const vector uf = UInterp->interpolate(toFoamPoint(x[i]), c);
-        const scalar slip = mag(uf - toFoam(v[i]));
+        const vector slipVector(uf - toFoam(v[i]));
+        const scalar slip = mag(slipVector);
         const scalar Vp = sphereVolume(r[i]);
         const scalar K = drag_->K(eps[c], slip, 2*r[i], rho, rho*nu[c]);
         // Model A: pressure-gradient force and the mean driving gradient
         const vector F = Vp*(G - rho*gradp[c]);
-        system_->setFluidForce(i, K, toDem(uf), toDem(F));
+        if (explicitDrag_)
+        {
+            // The drag now, held as a force over the substeps. Forward
+            // Euler on the slip w = u_f - v of a particle and its cell's
+            // fluid: w_new = (1 - deltaT/tau_m) w, tau_m the mixture
+            // response time of the particle (m/K) and its share of the
+            // fluid, unstable above deltaT = 2 tau_m
+            const vector drag(K*slipVector);
+            system_->setFluidForce(i, 0, toDem(uf), toDem(F + drag));
+            dragOfId_[ids[i]] = drag;
+            const scalar m = system_->particleMass(i);
+            const scalar tauP = K > 0 ? m/K : GREAT;
+            const scalar tauM = tauP/(1 + (m/Vp)*(1 - eps[c])/(rho*eps[c]));
+            const scalar ratio = dt/(2*tauM);
+            explicitRatio_ = max(explicitRatio_, ratio);
+            checkExplicitDrag(i, slipVector, ratio, tauP, tauM, c);
+        }
+        else
+        {
+            system_->setFluidForce(i, K, toDem(uf), toDem(F));
+        }
         KOfId_[ids[i]] = K;
         uFluidOfId_[ids[i]] = uf;
     }
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkExplicitDrag
+(
+    std::size_t i, const vector& slip, scalar ratio, scalar tauP, scalar tauM, label c
+)
+{
+    // The fingerprint of the explicit instability: the slip overshoots,
+    // reversing its direction, and grows, step after step. Only counted
+    // beyond the linear limit (ratio > 1), where it cannot be physical.
+    const label id = system_->ids()[i];
+    const vector previous = slipOfId_[id];
+    const bool flipGrew = (slip & previous) < 0 && magSqr(slip) > magSqr(previous);
+    flipsOfId_[id] = (ratio > 1 && flipGrew) ? flipsOfId_[id] + 1 : 0;
+    slipOfId_[id] = slip;
+    const label nFlips = 3;
+    if (flipsOfId_[id] < nFlips) return;
+
+    const scalar dt = mesh_.time().deltaTValue();
+    FatalErrorInFunction
+        << "the explicit drag coupling (dragCoupling explicit in constant/couplingProperties)"
+        << " is diverging at time " << mesh_.time().timeName() << ": particle id " << id
+        << " at " << toFoamPoint(system_->positions()[i]) << " (cell " << c << ", centre "
+        << mesh_.C()[c] << ", porosity " << fields_.porosity[c] << ") has a slip velocity"
+        << " u_f - v = " << slip << " m/s (" << mag(slip) << " m/s, " << mag(previous)
+        << " m/s the step before) that reversed its direction and grew in each of the last "
+        << nFlips << " fluid steps." << nl
+        << "    deltaT " << dt << " s is " << ratio << " times the explicit limit 2 tau_m = "
+        << 2*tauM << " s there (drag response time m/K = " << tauP << " s of the particle, "
+        << tauM << " s with its share of the fluid)." << nl
+        << "    Set dragCoupling semiImplicit in constant/couplingProperties (stable at any"
+        << " deltaT), or reduce deltaT in system/controlDict below " << 2*tauM << " s"
+        << exit(FatalError);
 }
 
 
@@ -249,7 +313,8 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
                 << ", last in cell " << cellOfId_[ids[i]] << nl
                 << "    only open patches let particles out; this one crossed a wall:"
                 << " reduce deltaT or increase nSubsteps, or check the contact stiffness"
-                << exit(FatalError);
+                << (explicitDrag_ ? "; with dragCoupling explicit (constant/couplingProperties),"
+                    " try dragCoupling semiImplicit" : "") << exit(FatalError);
         }
         leaving.push_back(i);
         ++nLeft_;
@@ -296,6 +361,12 @@ void Foam::slurry::demCloudImpl<Dim>::reinjectWaiting()
         system_->addParticle(w.id, xd, toDem(w.velocity), w.radius, apparentRadiusRatio_*w.radius, density_);
         cellOfId_[w.id] = locate(xw, -1);
         KOfId_[w.id] = 0;  // it took no part in the last advance
+        if (explicitDrag_)
+        {
+            dragOfId_[w.id] = Zero;
+            slipOfId_[w.id] = Zero;
+            flipsOfId_[w.id] = 0;
+        }
         ++nRecycled_;
     }
     waiting_.transfer(still);
@@ -336,17 +407,20 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     particleVolume_(0),
     clippedVolume_(0),
     momentumImbalance_(0),
-    frozen_(false)
+    frozen_(false),
+    explicitDrag_(false),
+    explicitRatio_(0)
 {
     const dictionary& cd = couplingDict_;
     checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
         "interpolation", "recycleOutflow", "inletPatch", "frozenParticles", "dividedCoeffs",
-        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs"});
+        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling"});
     nSubsteps_ = label(readScalar(cd, "nSubsteps", 100, 1, 1e7, false, false, "DEM substeps per fluid step"));
     porosityMin_ = readScalar(cd, "porosityMin", 0.2, 0, 1, true, true, "eps_min, the porosity clip");
     interpolationScheme_ = readChoice(cd, "interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
     recycle_ = cd.getOrDefault<bool>("recycleOutflow", false);
     frozen_ = cd.getOrDefault<bool>("frozenParticles", false);
+    explicitDrag_ = readChoice(cd, "dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
     if (recycle_)
     {
         const word inletName(cd.getOrDefault<word>("inletPatch", "inlet"));
@@ -476,6 +550,11 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
         << " particle-particle " << cc.particleWall << " particle-wall, left " << nLeft_
         << " recycled " << nRecycled_ << " waiting " << waiting_.size()
         << ", kinetic energy " << system_->kineticEnergy() << " J" << nl;
+    if (explicitDrag_)
+    {
+        Info<< "DEM: explicit drag, largest deltaT/(2 tau_m) " << explicitRatio_
+            << " (stable below 1)" << nl;
+    }
     reportExchange();
 }
 
@@ -560,12 +639,14 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     {
         for (std::size_t i = 0; i < n; ++i)
         {
-            const vector F = frozen_
+            // Explicit coupling: the held drag, all of it explicit
+            const vector F = explicitDrag_ ? dragOfId_[ids[i]]
+              : frozen_
               ? vector(KOfId_[ids[i]]*(uFluidOfId_[ids[i]] - toFoam(system_->velocities()[i])))
               : toFoam(system_->averageDragForce(i));
             dragSum[cells[i]] += F;
             totalDrag += F;
-            Kc[cells[i]] += KOfId_[ids[i]];
+            if (!explicitDrag_) Kc[cells[i]] += KOfId_[ids[i]];
         }
     }
     const vectorField& U = fields_.U.primitiveField();

@@ -105,6 +105,21 @@ class demCloudImpl
     //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
     bool frozen_;
 
+    // Explicit drag coupling (dragCoupling explicit)
+
+        //- The drag K (u_f - v) of the start of the fluid step is held
+        //  over all substeps and given to the fluid as an explicit source
+        bool explicitDrag_;
+        //- That drag per particle [N], by id
+        DynamicList<vector> dragOfId_;
+        //- Slip u_f - v at the start of the last fluid step, by id, and
+        //  the number of consecutive steps it reversed and grew
+        DynamicList<vector> slipOfId_;
+        DynamicList<label> flipsOfId_;
+        //- Largest deltaT/(2 tau_m) over the particles at the last step
+        //  (the explicit coupling's linear stability limit is 1)
+        scalar explicitRatio_;
+
     mutable vtk::seriesWriter series_;
 
 
@@ -141,6 +156,13 @@ class demCloudImpl
         void handleParticlesOutsideMesh();
         void reinjectWaiting();
         void setFluidForces();
+        //- Explicit drag: stop when a particle's slip reversed and grew
+        //  over consecutive fluid steps beyond the linear stability limit
+        void checkExplicitDrag
+        (
+            std::size_t i, const vector& slip, scalar ratio, scalar tauP,
+            scalar tauM, label celli
+        );
         void writeVtk() const;
         void particleCells(List<point>& centres, scalarList& radii, labelList& cells) const;
         //- Solid volume to the porosity field

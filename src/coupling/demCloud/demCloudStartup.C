@@ -409,7 +409,9 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates(const char* when) cons
         FatalError
             << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
             << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
-            << " the driving pressure" << exit(FatalError);
+            << " the driving pressure"
+            << (explicitDrag_ ? "; with dragCoupling explicit (constant/couplingProperties),"
+                " try dragCoupling semiImplicit" : "") << exit(FatalError);
     }
 }
 
