@@ -1,0 +1,803 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The reference study (Tomac & Gutierrez), reproduced and extended: the
+case plan, a resumable job pool, the CSV. Run through ./Allrun, which sets
+the environment; `Allrun -h` lists the options.
+
+Cases are copies of the tutorials with only the swept quantities changed:
+  periodic  20 mm segment made by tutorials/channel4mmPeriodic/makeSegment
+            (dictionaries of tutorials/channel4mm, controlDict of
+            tutorials/channel4mmPeriodic), driven by dp / 0.5 m
+  full      tutorials/channel2mm or channel4mm (0.5 m, fixed pressures)
+Swept: W, dp, cv, seed, lubrication (on/off), and the run control (endTime,
+writes, stopAtClog true, a stop after the steady state). Concentrations
+above what seedParticles' random insertion reaches are packed by
+densePack.py.
+
+A case directory is finished when its result.json is complete (written
+last, atomically); finished cases are skipped on the next invocation,
+failed ones too unless -retry-failed.
+"""
+import argparse
+import csv
+import gzip
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import densePack  # noqa: E402
+
+ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
+TUT = os.path.join(ROOT, "tutorials")
+REF_LENGTH = 0.5          # [m] the reference channel length: dp is over it
+SEGMENT = 0.02            # [m] periodic segment length (the tutorials')
+RHO = 1000.0              # water, as in the tutorials' transportProperties
+D = 0.6e-3                # 30-mesh sand (seedParticlesDict)
+DEPTH = 0.6e-3            # slab thickness (blockMeshDict)
+AVG_TIME = 0.8            # [s] averaging window at the end of a run
+AFTER_STEADY = 0.6        # [s] run on after channelStats reports steady
+MIN_TIME = 2.0            # [s] never stop a flowing case earlier
+JAM_RATIO = 0.02          # sand/fluid below this for JAM_TIME: jammed
+JAM_TIME = 0.3            # [s] (after 0.2 s; clog detection has no
+                          # reference when the sand never moved)
+SEED_LIMIT = 0.3647       # seedParticles' reachable cv (RSA jamming, slab)
+
+CV_GRID = [0.10, 0.14, 0.18, 0.28, 0.39, 0.49]
+DP_GRID = [100, 500, 1000, 2500, 5000]
+W_GRID = [2e-3, 4e-3]
+DP_LIMIT = 1000           # pressure of the clog-limit search (seeds, bisection)
+
+CSV_COLUMNS = [
+    "name", "group", "kind", "W_mm", "dp_Pa", "gradient_Pa_per_m", "cv", "seed", "lubrication",
+    "status", "outcome", "flows", "clogged", "time_to_clog_s", "steady_time_s",
+    "sand_velocity", "fluid_velocity", "ratio", "sand_std", "fluid_std", "drift_sand",
+    "cv_measured", "area_fraction", "n_particles", "coordination_pp", "coordination_pw",
+    "granular_temperature", "fluctuation_energy_J", "sim_time_s", "avg_from_s",
+    "cpu_s", "wall_s", "load_start", "load_end", "seeding", "error"]
+
+
+def fmt_cv(cv):
+    return f"{cv:.3f}"
+
+
+def case_name(s):
+    return (f"{s['kind']}-W{s['W'] * 1e3:g}mm-dp{s['dp']:g}-cv{fmt_cv(s['cv'])}"
+            f"-s{s['seed']}-{'lub' if s['lub'] else 'nolub'}")
+
+
+def make_spec(kind, W, dp, cv, seed=1, lub=True, group="grid", end=None):
+    if end is None:
+        end = (5.0 if W > 3e-3 else 4.0) if kind == "periodic" else 1.0
+    return dict(kind=kind, W=W, dp=float(dp), cv=round(cv, 4), seed=int(seed),
+                lub=bool(lub), group=group, endTime=float(end))
+
+
+def spec_key(s):
+    """What makes a result reusable (the group is only a label)"""
+    return {k: s[k] for k in ("kind", "W", "dp", "cv", "seed", "lub", "endTime")}
+
+
+def grains(s):
+    L = SEGMENT if s["kind"] == "periodic" else REF_LENGTH
+    return densePack.particle_count(s["W"], L, DEPTH, D, s["cv"])
+
+
+def estimate_cpu(s):
+    """A priori CPU seconds (rough model from the first measurements: per
+    simulated second about 6 + 0.23 N on a segment, 20 + 0.21 N on a full
+    channel); corrected on the fly by the measured/estimated ratio"""
+    n = grains(s)
+    if s["kind"] == "periodic":
+        return (6 + 0.23 * n) * expected_time(s)
+    return (20 + 0.21 * n) * expected_time(s)
+
+
+def expected_time(s):
+    """Simulated time a case is expected to need (segments stop after their
+    steady state, near 3 s)"""
+    if s["kind"] == "periodic":
+        return min(s["endTime"], 3.5 if s["W"] > 3e-3 else 3.0)
+    return s["endTime"]
+
+
+# ---------------------------------------------------------------- dictionaries
+
+def set_entry(path, key, value):
+    """Top-level `key value;` of a dictionary (as etc/functions' slurrySetEntry)"""
+    text = open(path).read()
+    new, n = re.subn(rf"(?m)^{re.escape(key)}\s+[^;]*;", f"{key} {value};", text)
+    if n == 0:
+        raise RuntimeError(f"no top-level entry {key} in {path}")
+    open(path, "w").write(new)
+
+
+def sub_once(path, pattern, repl):
+    text = open(path).read()
+    new, n = re.subn(pattern, repl, text, count=1)
+    if n != 1:
+        raise RuntimeError(f"{path}: pattern {pattern!r} not found")
+    open(path, "w").write(new)
+
+
+def run(cmd, cwd, log):
+    with open(os.path.join(cwd, log), "w") as f:
+        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        raise CaseError(f"{' '.join(cmd)} failed (exit {r.returncode}): {fatal_message(os.path.join(cwd, log))}")
+
+
+class CaseError(RuntimeError):
+    pass
+
+
+def fatal_message(log):
+    """The FOAM FATAL ERROR text of a log, on one line"""
+    try:
+        lines = open(log, errors="replace").read().splitlines()
+    except OSError:
+        return "no log"
+    for i, line in enumerate(lines):
+        if "FOAM FATAL" in line:
+            text = " ".join(l.strip() for l in lines[i + 1:i + 6] if l.strip())
+            return text[:400]
+    tail = [l.strip() for l in lines[-5:] if l.strip()]
+    return " ".join(tail)[:400]
+
+
+STOP_FO = """functions
+{
+    // tutorials/study: stop (and write) when the driver creates STOP,
+    // shortly after channelStats reports the steady state
+    studyStop
+    {
+        type    abort;
+        libs    (utilityFunctionObjects);
+        file    "<case>/STOP";
+        action  writeNow;
+    }
+"""
+
+
+def prepare(s, d):
+    """Build the case directory d from the tutorials"""
+    os.makedirs(os.path.join(d, "system"))
+    W_mm = s["W"] * 1e3
+    if s["kind"] == "periodic":
+        shutil.copy(os.path.join(TUT, "channel4mmPeriodic", "system", "controlDict"),
+                    os.path.join(d, "system"))
+        run([os.path.join(TUT, "channel4mmPeriodic", "makeSegment"), f"{s['W']:g}", f"{s['cv']:g}",
+             f"{SEGMENT:g}", f"{s['dp']:g}", f"{REF_LENGTH:g}"], d, "log.makeSegment")
+        stats = os.path.join(d, "system", "controlDict")
+    else:
+        src = os.path.join(TUT, f"channel{W_mm:g}mm")
+        if not os.path.isdir(src):
+            raise CaseError(f"full channels exist for W = 2 and 4 mm only (no {src})")
+        shutil.rmtree(os.path.join(d, "system"))
+        for sub in ("0.orig", "constant", "system"):
+            shutil.copytree(os.path.join(src, sub), os.path.join(d, sub))
+        stats = os.path.join(d, "system", "controlDict")
+        if os.path.isfile(os.path.join(src, "channelStats")):
+            shutil.copy(os.path.join(src, "channelStats"), d)
+            stats = os.path.join(d, "channelStats")
+        set_entry(os.path.join(d, "0.orig", "p"), "pInlet", f"{s['dp'] / RHO:.10g}")
+        set_entry(os.path.join(d, "system", "seedParticlesDict"), "concentration", f"{s['cv']:g}")
+        set_entry(os.path.join(d, "system", "controlDict"), "startFrom", "startTime")
+    cd = os.path.join(d, "system", "controlDict")
+    set_entry(cd, "endTime", f"{s['endTime']:g}")
+    set_entry(cd, "writeInterval", "0.1")
+    set_entry(cd, "purgeWrite", "10")
+    sub_once(stats, r"(?m)^(\s*stopAtClog\s+)\w+;", r"\1true;")
+    sub_once(cd, r"(?m)^functions\s*\n\{\n", STOP_FO)
+    set_entry(os.path.join(d, "system", "seedParticlesDict"), "seed", str(s["seed"]))
+    if not s["lub"]:
+        sub_once(os.path.join(d, "constant", "demProperties"),
+                 r"(?m)^(\s*lubrication\s+)\w+;", r"\1false;")
+    shutil.copytree(os.path.join(d, "0.orig"), os.path.join(d, "0"))
+    run(["blockMesh"], d, "log.blockMesh")
+    # seedParticles where random insertion reaches cv, densePack above
+    seeding = "seedParticles"
+    if s["cv"] < SEED_LIMIT:
+        try:
+            run(["seedParticles"], d, "log.seedParticles")
+        except CaseError as e:
+            if "cannot be seeded" not in str(e) and "jammed" not in str(e):
+                raise
+            seeding = "densePack"
+    else:
+        seeding = "densePack"
+    if seeding == "densePack":
+        L = SEGMENT if s["kind"] == "periodic" else REF_LENGTH
+        try:
+            centres = densePack.pack(s["W"], L, DEPTH, D, s["cv"], s["seed"], s["kind"] == "periodic")
+        except densePack.PackError as e:
+            raise CaseError(f"densePack: {e}") from None
+        densePack.write_particles(os.path.join(d, "0", "particles"), centres, D)
+    return seeding
+
+
+# ---------------------------------------------------------------- measurements
+
+def read_stats(d):
+    base = os.path.join(d, "postProcessing", "channelStats", "0")
+    path = os.path.join(base, "channelStats.dat")
+    rows = []
+    if os.path.isfile(path):
+        for line in open(path):
+            if line.startswith("#") or not line.strip():
+                continue
+            try:
+                rows.append([float(v) for v in line.split()])
+            except ValueError:
+                pass   # a line being written
+    return base, np.array(rows) if rows else np.zeros((0, 13))
+
+
+def report_time(path):
+    """time of a channelStats report file (steadyState.dat, clog.dat)"""
+    if not os.path.isfile(path):
+        return None
+    for line in open(path):
+        if line.strip() and not line.startswith("#"):
+            return float(line.split()[0])
+    return None
+
+
+def read_particles(path):
+    text = open(path).read()
+    out = {}
+    for key in ("position", "velocity"):
+        m = re.search(rf"\n{key}\s+(?:List<vector>\s+)?(\d+)\s*\(\n?(.*?)\n\)", text, re.S)
+        if not m:
+            return None
+        out[key] = np.array([[float(v) for v in l.strip().strip("()").split()]
+                             for l in m.group(2).strip().splitlines()])
+    return out
+
+
+def fluctuations(d, t_from, W):
+    """Granular temperature: mean of |v - <v>(y)|^2 / 2 over the grains
+    (mean velocity in 4 bins across the width) of the particle snapshots
+    written after t_from, and the fluctuation kinetic energy per grain"""
+    temps = []
+    for name in os.listdir(d):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        p = os.path.join(d, name, "particles")
+        if t < t_from - 1e-9 or t <= 0 or not os.path.isfile(p):
+            continue
+        data = read_particles(p)
+        if data is None or len(data["velocity"]) < 2:
+            continue
+        v, y = data["velocity"][:, :2], data["position"][:, 1]
+        bins = np.clip((y / W * 4).astype(int), 0, 3)
+        dv = v.copy()
+        for b in range(4):
+            sel = bins == b
+            if sel.any():
+                dv[sel] -= v[sel].mean(axis=0)
+        temps.append(0.5 * (dv**2).sum(axis=1).mean())
+    if not temps:
+        return math.nan, math.nan
+    T = float(np.mean(temps))
+    mass = 2650 * math.pi / 6 * D**3
+    return T, mass * T
+
+
+def cpu_seconds(log):
+    """ExecutionTime of the last step in the solver log (read from its end)"""
+    try:
+        with open(log, "rb") as f:
+            f.seek(0, 2)
+            f.seek(max(0, f.tell() - 20000))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return math.nan
+    m = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", tail)
+    return float(m[-1]) if m else math.nan
+
+
+def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
+    base, rows = read_stats(d)
+    res = dict(spec_key(s), name=case_name(s), group=s["group"], seeding=seeding,
+               wall_s=wall, load_start=loads[0], load_end=loads[1], error="")
+    res["cpu_s"] = cpu_seconds(os.path.join(d, "log.slurryDemFoam"))
+    t_clog = report_time(os.path.join(base, "clog.dat"))
+    t_steady = report_time(os.path.join(base, "steadyState.dat"))
+    solver_error = ""
+    if not solver_ok:
+        solver_error = (f"slurryDemFoam exit {returncode}"
+                        + (f" (signal {-returncode})" if returncode < 0 else "") + ": "
+                        + fatal_message(os.path.join(d, "log.slurryDemFoam")))
+    if len(rows) == 0:
+        raise CaseError(solver_error or "no channelStats rows")
+    t = rows[:, 0]
+    t_end = float(t[-1])
+    t_from = max(t_end - AVG_TIME, 0.0)
+    sel = t > t_from - 1e-9
+    w = rows[sel]
+    sand, fluid = w[:, 1], w[:, 2]
+    n = max(len(sand) // 3, 1)
+    drift = (sand[-n:].mean() - sand[:n].mean()) / abs(sand.mean()) if abs(sand.mean()) > 0 else math.nan
+    N = w[:, 4]
+    res.update(
+        sim_time_s=t_end, avg_from_s=t_from, sand_velocity=float(sand.mean()),
+        fluid_velocity=float(fluid.mean()),
+        ratio=float(sand.mean() / fluid.mean()) if fluid.mean() != 0 else math.nan,
+        sand_std=float(sand.std()), fluid_std=float(fluid.std()), drift_sand=float(drift),
+        cv_measured=float(w[:, 5].mean()), area_fraction=float(w[:, 6].mean()),
+        n_particles=int(N[-1]),
+        coordination_pp=float((2 * w[:, 9] / np.maximum(N, 1)).mean()),
+        coordination_pw=float((w[:, 10] / np.maximum(N, 1)).mean()),
+        time_to_clog_s=t_clog if t_clog is not None else math.nan,
+        steady_time_s=t_steady if t_steady is not None else math.nan)
+    T, E = fluctuations(d, t_from, s["W"])
+    res.update(granular_temperature=T, fluctuation_energy_J=E)
+    # outcome: clogged (channelStats' clog, or the sand at rest against a
+    # moving fluid from the start, when the clog detector has no reference)
+    jammed = Runner.jammed(base)
+    if t_clog is not None or jammed:
+        outcome = "clogged"
+        if t_clog is None:
+            res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < 0.02 * np.maximum(rows[:, 2], 1e-30))])
+    elif t_steady is not None:
+        outcome = "steady"
+    elif drift < -0.05:
+        outcome = "slowing"
+    elif drift > 0.05:
+        outcome = "accelerating"
+    else:
+        outcome = "unsettled"
+    res["outcome"] = outcome
+    res["clogged"] = outcome == "clogged"
+    res["flows"] = outcome in ("steady", "accelerating", "unsettled")
+    res["status"] = "ok" if solver_ok else "failed"
+    res["error"] = solver_error
+    return res
+
+
+# ---------------------------------------------------------------- one case
+
+class Runner:
+    def __init__(self, work, retry_failed, nice):
+        self.work = work
+        self.retry_failed = retry_failed
+        self.nice = nice
+        self.progress = {}     # name -> simulated time reached
+        self.lock = threading.Lock()
+
+    def case_dir(self, s):
+        return os.path.join(self.work, "cases", case_name(s))
+
+    def cached(self, s):
+        """The result of a finished case, or None"""
+        path = os.path.join(self.case_dir(s), "result.json")
+        try:
+            res = json.load(open(path))
+        except (OSError, ValueError):
+            return None
+        if not res.get("complete") or {k: res.get(k) for k in spec_key(s)} != spec_key(s):
+            return None
+        if res.get("status") != "ok" and self.retry_failed:
+            return None
+        return res
+
+    def run(self, s):
+        d = self.case_dir(s)
+        res = self.cached(s)
+        if res is not None:
+            res["skipped"] = True
+            return res
+        if os.path.exists(d):
+            shutil.rmtree(d)
+        os.makedirs(d)
+        start = time.time()
+        loads = [os.getloadavg()[0], math.nan]
+        seeding = ""
+        try:
+            seeding = prepare(s, d)
+            ok, rc = self.solve(s, d)
+            loads[1] = os.getloadavg()[0]
+            res = analyse_case(s, d, seeding, time.time() - start, loads, ok, rc)
+        except Exception as e:   # recorded, never stops the other cases
+            loads[1] = os.getloadavg()[0]
+            res = dict(spec_key(s), name=case_name(s), group=s["group"], seeding=seeding,
+                       status="unpackable" if "densePack" in str(e) else "failed",
+                       error=str(e).replace("\n", " ")[:500], wall_s=time.time() - start,
+                       load_start=loads[0], load_end=loads[1],
+                       cpu_s=cpu_seconds(os.path.join(d, "log.slurryDemFoam")))
+        self.compress_log(d)
+        res["complete"] = True
+        tmp = os.path.join(d, "result.json.tmp")
+        with open(tmp, "w") as f:
+            json.dump(res, f, indent=1, default=float)
+        os.replace(tmp, os.path.join(d, "result.json"))
+        with self.lock:
+            self.progress.pop(case_name(s), None)
+        return res
+
+    def solve(self, s, d):
+        """slurryDemFoam; STOP after the steady state (+AFTER_STEADY s)"""
+        log = open(os.path.join(d, "log.slurryDemFoam"), "w")
+        pre = ["nice", "-n", str(self.nice)] if self.nice else []
+        proc = subprocess.Popen(pre + ["slurryDemFoam"], cwd=d, stdout=log, stderr=subprocess.STDOUT)
+        base = os.path.join(d, "postProcessing", "channelStats", "0")
+        stopped = False
+        while proc.poll() is None:
+            time.sleep(2)
+            t_now = self.last_time(os.path.join(base, "channelStats.dat"))
+            with self.lock:
+                self.progress[case_name(s)] = (t_now, s["endTime"])
+            if stopped or s["kind"] != "periodic":
+                continue
+            t_s = report_time(os.path.join(base, "steadyState.dat"))
+            if (t_s is not None and t_now >= max(t_s + AFTER_STEADY, MIN_TIME)) or self.jammed(base):
+                open(os.path.join(d, "STOP"), "w").close()
+                stopped = True
+        log.close()
+        return proc.returncode == 0, proc.returncode
+
+    @staticmethod
+    def jammed(base):
+        """sand/fluid below JAM_RATIO over the last JAM_TIME s (after 0.2 s)"""
+        _, rows = read_stats(os.path.dirname(os.path.dirname(os.path.dirname(base))))
+        if len(rows) < 3 or rows[-1, 0] < 0.2 + JAM_TIME:
+            return False
+        recent = rows[rows[:, 0] >= rows[-1, 0] - JAM_TIME]
+        return bool(np.all(np.abs(recent[:, 1]) < JAM_RATIO * np.maximum(np.abs(recent[:, 2]), 1e-30)))
+
+    @staticmethod
+    def last_time(path):
+        try:
+            with open(path, "rb") as f:
+                f.seek(0, 2)
+                f.seek(max(0, f.tell() - 600))
+                lines = f.read().decode(errors="replace").splitlines()
+            for line in reversed(lines):
+                if line and not line.startswith("#"):
+                    return float(line.split()[0])
+        except (OSError, ValueError, IndexError):
+            pass
+        return 0.0
+
+    @staticmethod
+    def compress_log(d):
+        log = os.path.join(d, "log.slurryDemFoam")
+        if os.path.isfile(log):
+            with open(log, "rb") as fi, gzip.open(log + ".gz", "wb", compresslevel=3) as fo:
+                shutil.copyfileobj(fi, fo)
+            os.remove(log)
+
+
+# ---------------------------------------------------------------- the plan
+
+class LimitSearch:
+    """Largest flowing cv of one width at DP_LIMIT: the grid's bracket
+    (seed 1) gets seeds 2 and 3, then `levels` bisections with 3 seeds; a
+    cv whose clog fraction is below 1/2 counts as flowing"""
+
+    def __init__(self, W, cvs, levels, seeds=(1, 2, 3), dp=DP_LIMIT, end=None):
+        self.W, self.cvs, self.levels, self.seeds, self.dp, self.end = W, cvs, levels, seeds, dp, end
+        self.stage = "grid"
+        self.level = 0
+        self.done = False
+        self.note = ""
+
+    def spec(self, cv, seed):
+        return make_spec("periodic", self.W, self.dp, cv, seed, True, "limit", self.end)
+
+    def clog_fraction(self, results, cv, seeds):
+        out = []
+        for sd in seeds:
+            r = results.get(case_name(self.spec(cv, sd)))
+            if r is None:
+                return None
+            if r.get("status") != "ok":
+                continue
+            out.append(0.0 if r["flows"] else 1.0)
+        return float(np.mean(out)) if out else math.nan
+
+    def next_jobs(self, results):
+        """New specs once the previous stage is complete, [] while waiting"""
+        if self.done:
+            return []
+        if self.stage == "grid":
+            p = [self.clog_fraction(results, cv, (1,)) for cv in self.cvs]
+            if any(v is None for v in p):
+                return []
+            lo = None
+            for cv, v in zip(self.cvs, p):
+                if v == 0.0:
+                    lo = cv
+                else:
+                    break
+            if lo is None or lo == self.cvs[-1]:
+                self.done = True
+                self.note = "no flowing grid cv" if lo is None else "every grid cv flows"
+                return []
+            self.lo, self.hi = lo, self.cvs[self.cvs.index(lo) + 1]
+            self.stage = "bracket"
+            return [self.spec(cv, sd) for cv in (self.lo, self.hi) for sd in self.seeds[1:]]
+        if self.stage in ("bracket", "bisect"):
+            if self.stage == "bisect":
+                p = self.clog_fraction(results, self.mid, self.seeds)
+                if p is None:
+                    return []
+                if not math.isnan(p):
+                    if p < 0.5:
+                        self.lo = self.mid
+                    else:
+                        self.hi = self.mid
+            else:
+                if any(self.clog_fraction(results, cv, self.seeds) is None for cv in (self.lo, self.hi)):
+                    return []
+            if self.level >= self.levels:
+                self.done = True
+                return []
+            self.level += 1
+            self.stage = "bisect"
+            self.mid = round(0.5 * (self.lo + self.hi), 3)
+            return [self.spec(self.mid, sd) for sd in self.seeds]
+        return []
+
+
+def plan(mode):
+    """(list of specs, list of LimitSearch) for a mode"""
+    specs, searches = [], []
+    if mode == "smoke":
+        specs.append(make_spec("periodic", 2e-3, 1000, 0.10, 1, True, "smoke", 0.3))
+        specs.append(make_spec("periodic", 4e-3, 1000, 0.28, 1, True, "smoke", 0.3))
+        return specs, searches
+    cvs = CV_GRID if mode == "full" else [0.10, 0.28, 0.49]
+    dps = DP_GRID if mode == "full" else [100, 1000, 5000]
+    for W in W_GRID:
+        for dp in dps:
+            for cv in cvs:
+                specs.append(make_spec("periodic", W, dp, cv, group="grid"))
+        searches.append(LimitSearch(W, cvs, 2 if mode == "full" else 1))
+    # lubrication off beside the grid's lubrication-on cases
+    lub = [(2e-3, 1000, 0.10), (2e-3, 1000, 0.14), (2e-3, 1000, 0.18), (2e-3, 5000, 0.10),
+           (4e-3, 1000, 0.28), (4e-3, 1000, 0.39), (4e-3, 1000, 0.49), (4e-3, 5000, 0.28)]
+    if mode != "full":
+        lub = [(2e-3, 1000, 0.10), (4e-3, 1000, 0.28)]
+    for W, dp, cv in lub:
+        specs.append(make_spec("periodic", W, dp, cv, 1, False, "lubrication"))
+    # full-length channels: where both apply, against the segments
+    if mode == "full":
+        specs.append(make_spec("full", 2e-3, 1000, 0.10, 1, True, "full", 3.0))
+        specs.append(make_spec("full", 2e-3, 1000, 0.28, 1, True, "full", 1.0))
+    return specs, searches
+
+
+def priority(s):
+    """Lower runs first, so that a partial run already holds every finding:
+    the limit search (it waits for the grid at DP_LIMIT, which comes
+    next), the lowest and highest pressures, lubrication off, the full
+    channels, the other pressures; longest first within a rank"""
+    g = s["group"]
+    if g == "limit":
+        rank = 0
+    elif g == "grid":
+        rank = 1 if s["dp"] == DP_LIMIT else 2 if s["dp"] in (min(DP_GRID), max(DP_GRID)) else 5
+    else:
+        rank = {"lubrication": 3, "full": 4}.get(g, 2)
+    return (rank, -estimate_cpu(s))
+
+
+# ---------------------------------------------------------------- CSV
+
+def write_csv(results, path):
+    rows = sorted(results.values(), key=lambda r: (r["kind"], r["W"], r["dp"], r["cv"], r["seed"], not r["lub"]))
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(CSV_COLUMNS)
+        for r in rows:
+            out = []
+            for c in CSV_COLUMNS:
+                if c == "W_mm":
+                    v = r["W"] * 1e3
+                elif c == "dp_Pa":
+                    v = r["dp"]
+                elif c == "gradient_Pa_per_m":
+                    v = r["dp"] / REF_LENGTH
+                elif c == "lubrication":
+                    v = "on" if r["lub"] else "off"
+                elif c in ("clogged", "flows"):
+                    v = "" if c not in r else ("yes" if r[c] else "no")
+                else:
+                    v = r.get(c, "")
+                if isinstance(v, float):
+                    v = "" if math.isnan(v) else f"{v:.6g}"
+                out.append(v)
+            w.writerow(out)
+    os.replace(tmp, path)
+
+
+# ---------------------------------------------------------------- main
+
+def hms(s):
+    s = int(round(s))
+    return f"{s // 3600}h{s % 3600 // 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+def parse_custom(text):
+    """-case kind=periodic,W=2,dp=1000,cv=0.1,seed=1,lub=1,end=0.3 (W in mm)"""
+    kv = dict(item.split("=", 1) for item in text.split(",") if item)
+    try:
+        return make_spec(kv.get("kind", "periodic"), float(kv["W"]) * 1e-3, float(kv["dp"]),
+                         float(kv["cv"]), int(kv.get("seed", 1)), kv.get("lub", "1") in ("1", "on", "true"),
+                         kv.get("group", "custom"), float(kv["end"]) if "end" in kv else None)
+    except (KeyError, ValueError) as e:
+        sys.exit(f"study: -case {text!r}: {e}; expected kind=periodic|full,W=<mm>,dp=<Pa>,cv=<0-1>[,seed=,lub=0|1,end=<s>]")
+
+
+def main():
+    ap = argparse.ArgumentParser(prog="Allrun", description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("-smoke", action="store_true", help="two tiny cases (0.3 s each), outputs in work/smoke")
+    ap.add_argument("-quick", action="store_true", help="3 cv x 3 dp x 2 W, one bisection, outputs in work/quick")
+    ap.add_argument("-j", type=int, default=os.cpu_count() or 1, help="concurrent cases (default nproc)")
+    ap.add_argument("-w", dest="work", help="work folder (default tutorials/study/work/<mode>)")
+    ap.add_argument("-o", dest="out", help="CSV, plots and REPORT.md folder (default: tutorials/study for the full study, the work folder otherwise)")
+    ap.add_argument("-case", action="append", default=[], metavar="SPEC",
+                    help="run these cases instead of a plan: kind=periodic,W=2,dp=1000,cv=0.1[,seed=1,lub=1,end=0.3]")
+    ap.add_argument("-retry-failed", action="store_true", help="run failed cases again")
+    ap.add_argument("-nice", type=int, default=0, help="nice level of the solvers (default 0)")
+    ap.add_argument("-report-only", action="store_true", help="CSV, plots and report from the finished cases")
+    ap.add_argument("-no-report", action="store_true", help="CSV only")
+    a = ap.parse_args()
+    mode = "custom" if a.case else "smoke" if a.smoke else "quick" if a.quick else "full"
+    work = os.path.abspath(a.work or os.path.join(HERE, "work", mode))
+    out = os.path.abspath(a.out or (HERE if mode == "full" else work))
+    os.makedirs(os.path.join(work, "cases"), exist_ok=True)
+    os.makedirs(out, exist_ok=True)
+    if a.case:
+        specs, searches = [parse_custom(c) for c in a.case], []
+    else:
+        specs, searches = plan(mode)
+    runner = Runner(work, a.retry_failed, a.nice)
+    csv_path = os.path.join(out, "study.csv")
+
+    results = {}
+    queue = {}
+    for s in specs:
+        queue.setdefault(case_name(s), s)
+    if a.report_only:
+        for name in os.listdir(os.path.join(work, "cases")):
+            try:
+                r = json.load(open(os.path.join(work, "cases", name, "result.json")))
+            except (OSError, ValueError):
+                continue
+            if r.get("complete"):
+                results[name] = r
+        write_csv(results, csv_path)
+        return report(out, csv_path, mode, a)
+
+    print(f"study ({mode}): {len(queue)} planned cases + clog-limit search, {a.j} at a time; "
+          f"work {work}; load average {os.getloadavg()[0]:.2f}", flush=True)
+    t0 = time.time()
+    done_est = 0.0
+    n_done = n_run = n_fail = 0
+    failures = []
+    running = {}
+    last_beat = time.time()
+    with ThreadPoolExecutor(max_workers=a.j) as pool:
+        while True:
+            for se in searches:
+                for s in se.next_jobs(results):
+                    name = case_name(s)
+                    if name not in results and name not in running:
+                        queue.setdefault(name, s)
+            while queue and len(running) < a.j:
+                name = min(queue, key=lambda k: priority(queue[k]))
+                s = queue.pop(name)
+                running[name] = (pool.submit(runner.run, s), s, time.time())
+            if not running:
+                break
+            finished, _ = wait([f for f, _, _ in running.values()], timeout=60, return_when=FIRST_COMPLETED)
+            for name in [k for k, v in running.items() if v[0] in finished]:
+                fut, s, started = running.pop(name)
+                try:
+                    r = fut.result()
+                except Exception as e:    # a bug of the driver itself: recorded
+                    r = dict(spec_key(s), name=name, group=s["group"], status="failed",
+                             error=f"driver: {e}", complete=True)
+                results[name] = r
+                n_done += 1
+                if r.get("status") != "ok":
+                    n_fail += 1
+                    failures.append(name)
+                if not r.get("skipped"):
+                    n_run += 1
+                    done_est += estimate_cpu(s)
+                # ETA: the a-priori estimates of what is left (queued, and
+                # the rest of the running cases), scaled by the wall time so
+                # far per estimate consumed
+                elapsed = time.time() - t0
+                left, consumed = sum(estimate_cpu(q) for q in queue.values()), done_est
+                for rn, (_, rs, _) in running.items():
+                    t_now = runner.progress.get(rn, (0.0, 0.0))[0]
+                    frac = min(1.0, t_now / expected_time(rs))
+                    left += estimate_cpu(rs) * (1 - frac)
+                    consumed += estimate_cpu(rs) * frac
+                scale = elapsed / consumed if n_run and consumed > 0 else None
+                pending = sum(0 if se.done else 1 for se in searches)
+                eta = f"~{hms(left * scale)}" if scale else "estimating"
+                what = r.get("outcome", "") if r.get("status") == "ok" else f"{r.get('status')}: {r.get('error', '')[:160]}"
+                vel = (f" sand {r['sand_velocity']:.4g} fluid {r['fluid_velocity']:.4g} ratio {r['ratio']:.3f}"
+                       if r.get("status") == "ok" else "")
+                took = "" if r.get("skipped") else f" ({hms(r.get('wall_s', 0))} wall)"
+                print(f"[{n_done}/{n_done + len(queue) + len(running)}{'+' if pending else ''}] "
+                      f"{'kept ' if r.get('skipped') else ''}{name}: {what}{vel}{took}"
+                      f" | elapsed {hms(elapsed)}, left {eta}, load {os.getloadavg()[0]:.1f}", flush=True)
+                write_csv(results, csv_path)
+            if time.time() - last_beat > 120 and running:
+                last_beat = time.time()
+                states = ", ".join(f"{k} t={runner.progress.get(k, (0, 0))[0]:.2f}s" for k in running)
+                print(f"  running: {states}", flush=True)
+    write_csv(results, csv_path)
+    for se in searches:
+        if se.note:
+            print(f"clog limit W {se.W * 1e3:g} mm: {se.note}")
+    print(f"study: {n_done} cases ({n_run} run, {n_done - n_run} kept), {n_fail} not ok"
+          f"{': ' + ', '.join(failures) if failures else ''}; {hms(time.time() - t0)} wall; CSV {csv_path}")
+    if not a.no_report:
+        if mode in ("full", "quick"):
+            drop_test(work, out)
+        rc = report(out, csv_path, mode, a)
+        if rc:
+            return rc
+    return 0
+
+
+def drop_test(work, out):
+    """tutorials/dropTest in a copy (about 2 s): immersed restitution
+    against St for the report, plots/dropTest.png and plots/dropTest.txt"""
+    d = os.path.join(work, "dropTest")
+    if os.path.exists(d):
+        shutil.rmtree(d)
+    shutil.copytree(os.path.join(TUT, "dropTest"), d)
+    with open(os.path.join(d, "log.Allrun"), "w") as f:
+        r = subprocess.run([os.path.join(d, "Allrun")], cwd=d, stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        print(f"study: tutorials/dropTest failed (see {d}/log.Allrun); no restitution figure")
+        return
+    os.makedirs(os.path.join(out, "plots"), exist_ok=True)
+    shutil.copy(os.path.join(d, "dropTest.png"), os.path.join(out, "plots", "dropTest.png"))
+    lines = []
+    for name, label in (("dropTest.csv", "d = 0.25 mm"), ("dropTestPair.csv", "d = 0.6 mm (the study's sand)")):
+        rows = list(csv.DictReader(open(os.path.join(d, name))))
+        st = np.array([float(r["St"]) for r in rows])
+        e = np.array([float(r["e_over_e_dry"]) for r in rows])
+        rebound = st[e > 0]
+        band = (st >= 30) & (st <= 1000)
+        dev = np.abs(e[band] - np.exp(-35 / st[band])).max() if band.any() else math.nan
+        lines.append(f"{label}: {len(st)} impacts, St {st.min():.3g}-{st.max():.3g}; no rebound up to St "
+                     f"{st[e <= 0].max() if (e <= 0).any() else math.nan:.3g}, first rebound at St "
+                     f"{rebound.min() if len(rebound) else math.nan:.3g}; e/e_dry within {dev:.2f} of "
+                     f"exp(-35/St) for 30 <= St <= 1000; e/e_dry at the largest St {e[np.argmax(st)]:.2f}")
+    with open(os.path.join(out, "plots", "dropTest.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def report(out, csv_path, mode, a):
+    if a.no_report:
+        return 0
+    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode]
+    return subprocess.run(cmd).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())
