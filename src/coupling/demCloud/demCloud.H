@@ -102,7 +102,10 @@ public:
 
 
     // Particle data for function objects and utilities (copies, in the
-    // DEM's current order; 2D centres on the slab's mid-plane)
+    // DEM's current order; 2D centres on the slab's mid-plane). Parallel
+    // runs: this processor's owned particles and counts (sum them; a
+    // contact between processors is counted by the one owning the lower
+    // particle id)
 
         virtual labelList ids() const = 0;
         virtual pointField positions() const = 0;

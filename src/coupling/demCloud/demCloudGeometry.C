@@ -12,10 +12,42 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) const
 {
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    const pointField& pts = mesh_.points();
-    for (const polyPatch& pp : patches)
+    for (const polyPatch& patch : patches)
     {
-        if (!isA<wallPolyPatch>(pp) || pp.empty()) continue;
+        if (!isA<wallPolyPatch>(patch)) continue;
+        // The faces of the whole patch, on every processor alike (parallel:
+        // gathered in rank order), so that walls near processor
+        // boundaries are whole and wall indices agree between processors
+        struct wallFaces
+        {
+            vectorField normals;
+            pointField centres;
+            List<pointField> points;
+            label size() const { return normals.size(); }
+            bool empty() const { return normals.empty(); }
+            const vectorField& faceNormals() const { return normals; }
+            const pointField& faceCentres() const { return centres; }
+        } pp;
+        {
+            const label nProcs = Pstream::nProcs(), me = Pstream::myProcNo();
+            List<vectorField> normals(nProcs);
+            List<pointField> centres(nProcs);
+            List<List<pointField>> points(nProcs);
+            normals[me] = patch.faceNormals();
+            centres[me] = patch.faceCentres();
+            points[me].setSize(patch.size());
+            forAll(patch, facei) points[me][facei] = patch[facei].points(mesh_.points());
+            if (Pstream::parRun())
+            {
+                Pstream::gatherList(normals); Pstream::scatterList(normals);
+                Pstream::gatherList(centres); Pstream::scatterList(centres);
+                Pstream::gatherList(points); Pstream::scatterList(points);
+            }
+            pp.normals = ListListOps::combine<vectorField>(normals, accessOp<vectorField>());
+            pp.centres = ListListOps::combine<pointField>(centres, accessOp<pointField>());
+            pp.points = ListListOps::combine<List<pointField>>(points, accessOp<List<pointField>>());
+        }
+        if (pp.empty()) continue;
 
         if (Dim == 2)
         {
@@ -24,16 +56,16 @@ void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) c
             struct line { vector n; scalar offset, smin, smax, length; };
             DynamicList<line> lines;
             bool merged = true;
-            forAll(pp, facei)
+            for (label facei = 0; facei < pp.size(); ++facei)
             {
                 const vector n = pp.faceNormals()[facei];
                 const vector t(-n.y(), n.x(), 0);
                 const point c = pp.faceCentres()[facei];
                 scalar smin = GREAT, smax = -GREAT;
-                for (const label pi : pp[facei])
+                for (const point& pt : pp.points[facei])
                 {
-                    smin = min(smin, pts[pi] & t);
-                    smax = max(smax, pts[pi] & t);
+                    smin = min(smin, pt & t);
+                    smax = max(smax, pt & t);
                 }
                 label k = -1;
                 forAll(lines, j)
@@ -86,18 +118,18 @@ void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) c
             ));
             continue;
         }
-        for (const face& f : pp)
+        for (const pointField& f : pp.points)
         {
             if (Dim == 2)
             {
                 // The face's edge in the plane: its two lowest-z points
                 labelList order(f.size());
                 scalarField z(f.size());
-                forAll(f, i) z[i] = pts[f[i]].z();
+                forAll(f, i) z[i] = f[i].z();
                 sortedOrder(z, order);
                 config.walls.push_back(dem::Wall<Dim>::segment
                 (
-                    toDem(pts[f[order[0]]]), toDem(pts[f[order[1]]])
+                    toDem(f[order[0]]), toDem(f[order[1]])
                 ));
             }
             else
@@ -106,7 +138,7 @@ void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) c
                 {
                     config.walls.push_back(dem::Wall<Dim>::triangle
                     (
-                        toDem(pts[f[0]]), toDem(pts[f[i]]), toDem(pts[f[i + 1]])
+                        toDem(f[0]), toDem(f[i]), toDem(f[i + 1])
                     ));
                 }
             }
@@ -118,12 +150,15 @@ void Foam::slurry::demCloudImpl<Dim>::addWalls(dem::SystemConfig<Dim>& config) c
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::addPeriodicity(dem::SystemConfig<Dim>& config) const
 {
+    // The whole mesh's bounds (also in parallel); a cyclic patch split by
+    // the decomposition has processorCyclic parts: their faces count too
     const boundBox& bb = mesh_.bounds();
     config.boxLower = toDem(bb.min());
     config.boxUpper = toDem(bb.max());
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        if (!isA<cyclicPolyPatch>(pp) || pp.empty()) continue;
+        const bool cyclicPart = isA<cyclicPolyPatch>(pp) || isA<processorCyclicPolyPatch>(pp);
+        if (!cyclicPart || pp.empty()) continue;
         const vector n = pp.faceNormals()[0];
         label axis = -1;
         for (int k = 0; k < Dim; ++k)
@@ -138,5 +173,14 @@ void Foam::slurry::demCloudImpl<Dim>::addPeriodicity(dem::SystemConfig<Dim>& con
                 << " only" << exit(FatalError);
         }
         config.periodic[axis] = true;
+    }
+    if (Pstream::parRun())
+    {
+        for (int k = 0; k < Dim; ++k)
+        {
+            bool periodic = config.periodic[k];
+            reduce(periodic, orOp<bool>());
+            config.periodic[k] = periodic;
+        }
     }
 }

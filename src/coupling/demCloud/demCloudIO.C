@@ -13,15 +13,35 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::writeVtk() const
 {
     // VTK XML PolyData, one vertex per particle, beside foamToVTK's VTK/
+    // (parallel: all processors' particles gathered, one file and one
+    // series written by the master)
+    gathered g;
+    if (exchange_)
+    {
+        gatherParticles(g, false);
+        if (!Pstream::master()) return;
+    }
+    else
+    {
+        const label n = system_->size();
+        const std::vector<int> c(system_->contactsPerParticle());
+        g.id.setSize(n); g.position.setSize(n); g.velocity.setSize(n);
+        g.radius.setSize(n); g.contacts.setSize(n);
+        for (label i = 0; i < n; ++i)
+        {
+            g.id[i] = label(system_->ids()[i]);
+            g.position[i] = toFoamPoint(system_->positions()[i]);
+            g.velocity[i] = toFoam(system_->velocities()[i]);
+            g.radius[i] = system_->radii()[i];
+            g.contacts[i] = c[i];
+        }
+    }
     const fileName dir(mesh_.time().globalPath()/"VTK"/"particles");
     mkDir(dir);
     const word name("particles_" + Foam::name(mesh_.time().timeIndex()) + ".vtp");
-    const label n = system_->size();
-    const auto& x = system_->positions();
-    const auto& v = system_->velocities();
-    const auto& r = system_->radii();
-    const auto& ids = system_->ids();
-    const std::vector<int> contacts(system_->contactsPerParticle());
+    const label n = g.id.size();
+    const labelList& ids = g.id;
+    const labelList& contacts = g.contacts;
 
     OFstream os(dir/name);
     os.precision(10);
@@ -31,7 +51,7 @@ void Foam::slurry::demCloudImpl<Dim>::writeVtk() const
         << "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (label i = 0; i < n; ++i)
     {
-        const point p = toFoamPoint(x[i]);
+        const point& p = g.position[i];
         os << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
     }
     os  << "</DataArray></Points>\n<Verts>\n"
@@ -41,11 +61,11 @@ void Foam::slurry::demCloudImpl<Dim>::writeVtk() const
     for (label i = 0; i < n; ++i) os << i + 1 << '\n';
     os  << "</DataArray>\n</Verts>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n"
         << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-    for (label i = 0; i < n; ++i) os << r[i] << '\n';
+    for (label i = 0; i < n; ++i) os << g.radius[i] << '\n';
     os  << "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (label i = 0; i < n; ++i)
     {
-        const vector u = toFoam(v[i]);
+        const vector& u = g.velocity[i];
         os << u.x() << ' ' << u.y() << ' ' << u.z() << '\n';
     }
     os  << "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
@@ -114,33 +134,56 @@ Foam::labelPair Foam::slurry::demCloudImpl<Dim>::contactCounts() const
 
 
 template<int Dim>
-bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
+void Foam::slurry::demCloudImpl<Dim>::localParticles(gathered& g) const
 {
-    os.precision(17);
+    // This System's particles in the DEM's order, with the integrator's
+    // state (reference positions: a restart rebuilds the same list)
     const std::size_t n = system_->size();
-    const auto& ids = system_->ids();
-    labelList id(n);
-    vectorField position(n), velocity(n), omega(n);
-    scalarField radius(n);
+    const dem::SystemState<Dim> state(system_->exportState());
+    g.id.setSize(n); g.position.setSize(n); g.velocity.setSize(n); g.omega.setSize(n);
+    g.radius.setSize(n); g.force.setSize(n); g.torque.setSize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
-        id[i] = ids[i];
-        position[i] = toFoamPoint(system_->positions()[i]);
-        velocity[i] = toFoam(system_->velocities()[i]);
-        omega[i] = spinToFoam(system_->angularVelocities()[i]);
-        radius[i] = system_->radii()[i];
+        g.id[i] = label(system_->ids()[i]);
+        g.position[i] = toFoamPoint(system_->positions()[i]);
+        g.velocity[i] = toFoam(system_->velocities()[i]);
+        g.omega[i] = spinToFoam(system_->angularVelocities()[i]);
+        g.radius[i] = system_->radii()[i];
+        g.force[i] = toFoam(state.force[i]);
+        g.torque[i] = spinToFoam(state.torque[i]);
     }
-    os.writeEntry("nParticles", label(n));
+    const std::vector<dem::ContactHistoryRecord>& h = state.contacts;
+    g.hp.setSize(h.size()); g.hq.setSize(h.size()); g.hw.setSize(h.size()); g.hs.setSize(h.size());
+    forAll(g.hp, i)
+    {
+        g.hp[i] = h[i].particle; g.hq[i] = h[i].partner; g.hw[i] = h[i].isWall;
+        g.hs[i] = vector(h[i].stretch[0], h[i].stretch[1], h[i].stretch[2]);
+    }
+    // Empty when the neighbour list is to be rebuilt anyway
+    g.reference.setSize(state.referencePosition.size());
+    forAll(g.reference, i) g.reference[i] = toFoamPoint(state.referencePosition[i]);
+    g.forcesValid = state.forcesValid;
+    g.demTime = state.time;
+    g.left = nLeft_;
+    g.recycled = nRecycled_;
+}
+
+
+template<int Dim>
+bool Foam::slurry::demCloudImpl<Dim>::writeParticles(Ostream& os, const gathered& g) const
+{
+    os.precision(17);
+    os.writeEntry("nParticles", g.id.size());
     os.writeEntry("nextId", nextId_);
-    os.writeEntry("id", id);
-    os.writeEntry("position", position);
-    os.writeEntry("velocity", velocity);
-    os.writeEntry("angularVelocity", omega);
-    os.writeEntry("radius", radius);
+    os.writeEntry("id", g.id);
+    os.writeEntry("position", g.position);
+    os.writeEntry("velocity", g.velocity);
+    os.writeEntry("angularVelocity", g.omega);
+    os.writeEntry("radius", g.radius);
 
     os.beginBlock("statistics");
-    os.writeEntry("left", nLeft_);
-    os.writeEntry("recycled", nRecycled_);
+    os.writeEntry("left", g.left);
+    os.writeEntry("recycled", g.recycled);
     os.writeEntry("waiting", waiting_.size());
     os.endBlock();
 
@@ -157,37 +200,27 @@ bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
     os.writeEntry("waitingVelocity", wV);
     os.writeEntry("waitingRadius", wR);
 
-    const std::vector<dem::ContactHistoryRecord> h(system_->exportContactHistory());
-    labelList hp(h.size()), hq(h.size());
-    boolList hw(h.size());
-    vectorField hs(h.size());
-    forAll(hp, i)
-    {
-        hp[i] = h[i].particle; hq[i] = h[i].partner; hw[i] = h[i].isWall;
-        hs[i] = vector(h[i].stretch[0], h[i].stretch[1], h[i].stretch[2]);
-    }
-    os.writeEntry("historyParticle", hp);
-    os.writeEntry("historyPartner", hq);
-    os.writeEntry("historyIsWall", hw);
-    os.writeEntry("historyStretch", hs);
+    os.writeEntry("historyParticle", g.hp);
+    os.writeEntry("historyPartner", g.hq);
+    os.writeEntry("historyIsWall", g.hw);
+    os.writeEntry("historyStretch", g.hs);
 
     // Integrator state for an exact restart
-    const dem::SystemState<Dim> state(system_->exportState());
-    vectorField force(n), torque(n);
-    // Empty when the neighbour list is to be rebuilt anyway
-    vectorField reference(state.referencePosition.size());
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        force[i] = toFoam(state.force[i]);
-        torque[i] = spinToFoam(state.torque[i]);
-    }
-    forAll(reference, i) reference[i] = toFoamPoint(state.referencePosition[i]);
-    os.writeEntry("force", force);
-    os.writeEntry("torque", torque);
-    os.writeEntry("referencePosition", reference);
-    os.writeEntry("forcesValid", state.forcesValid);
-    os.writeEntry("demTime", state.time);
+    os.writeEntry("force", g.force);
+    os.writeEntry("torque", g.torque);
+    os.writeEntry("referencePosition", g.reference);
+    os.writeEntry("forcesValid", g.forcesValid);
+    os.writeEntry("demTime", g.demTime);
     return os.good();
+}
+
+
+template<int Dim>
+bool Foam::slurry::demCloudImpl<Dim>::writeData(Ostream& os) const
+{
+    gathered g;
+    localParticles(g);
+    return writeParticles(os, g);
 }
 
 
@@ -201,20 +234,44 @@ bool Foam::slurry::demCloudImpl<Dim>::writeObject
 ) const
 {
     writeVtk();
+    // Parallel runs: all processors' particles gathered on the master and
+    // written as the undecomposed <case>/<time>/particles (the file a
+    // serial run writes, sorted by id, no neighbour-list reference
+    // positions: a restart builds a list of its own; the forces are those
+    // of the positions written), so that a run restarts in parallel or,
+    // after reconstructPar of the fluid fields, serially
+    gathered g;
+    if (exchange_)
+    {
+        gatherParticles(g, true);
+        g.left = returnReduce(nLeft_, sumOp<label>());
+        g.recycled = returnReduce(nRecycled_, sumOp<label>());
+        g.forcesValid = returnReduce(system_->exportState().forcesValid, andOp<bool>());
+        g.demTime = system_->time();
+        if (!Pstream::master()) return true;
+    }
+    else
+    {
+        localParticles(g);
+    }
     // ASCII with round-trip precision: the restart reads back the same
     // doubles (binary lists inside a dictionary do not read back in v1912).
     // Written to particles.tmp and renamed when complete: a killed run
     // leaves no particles file that looks valid (see checkStartTime)
     // Into the current time directory, as regIOobject::writeObject does
     const_cast<demCloudImpl<Dim>&>(*this).instance() = mesh_.time().timeName();
-    mkDir(path());
+    const fileName dir
+    (
+        exchange_ ? fileName(mesh_.time().globalPath()/mesh_.time().timeName()) : path()
+    );
+    mkDir(dir);
     const word ext(cmp == IOstream::COMPRESSED ? ".gz" : "");
-    const fileName file(objectPath());
+    const fileName file(dir/name());
     const fileName tmp(file + ".tmp");
     bool ok = false;
     {
         OFstream os(tmp, IOstream::ASCII, ver, cmp);
-        ok = os.good() && writeHeader(os) && writeData(os);
+        ok = os.good() && writeHeader(os) && writeParticles(os, g);
         IOobject::writeEndDivider(os);
         ok = ok && os.good();
     }

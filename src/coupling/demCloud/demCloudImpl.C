@@ -9,6 +9,8 @@
 #include "interpolation.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "ListListOps.H"
 #include "emptyPolyPatch.H"
 #include "uniformDimensionedFields.H"
 #include "OFstream.H"
@@ -57,7 +59,7 @@ Foam::word previousCompleteTime(const Foam::Time& runTime)
         if
         (
             t.value() < runTime.value() - 0.5*Foam::SMALL*Foam::mag(runTime.value())
-         && Foam::isFile(runTime.path()/t.name()/"particles")
+         && Foam::isFile(runTime.globalPath()/t.name()/"particles")
         )
         {
             prev = t.name();
@@ -75,7 +77,9 @@ Foam::string restartHint(const Foam::Time& runTime)
             " again (seedParticles, system/seedParticlesDict).";
     }
     return "    The previous complete time is " + prev + ": remove "
-        + runTime.timePath() + " to restart from it (startFrom latestTime), or"
+        + (Foam::Pstream::parRun() ? Foam::string("processor*/" + runTime.timeName() + " and "
+            + runTime.globalPath()/runTime.timeName()) : Foam::string(runTime.timePath()))
+        + " to restart from it (startFrom latestTime), or"
         " set startFrom startTime; startTime " + prev + "; in system/controlDict.";
 }
 
@@ -90,6 +94,7 @@ void spinFromFoam(const Foam::vector& w, slurry::dem::Vec3& s) { s = slurry::dem
 // * * * * * * * * * * * * * * Private Functions * * * * * * * * * * * * * //
 
 #include "demCloudGeometry.C"
+#include "demCloudParallel.C"
 #include "demCloudStartup.C"
 #include "demCloudIO.C"
 
@@ -287,6 +292,22 @@ void Foam::slurry::demCloudImpl<Dim>::checkExplicitDrag
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
 {
+    if (exchange_)
+    {
+        // Particles that moved into another processor's cells since the
+        // last rebuild migrate now (the coupling maps each in a local cell)
+        bool outside = false;
+        for (std::size_t i = 0; i < system_->size() && !outside; ++i)
+        {
+            const label id = system_->ids()[i];
+            const label c = locate(toFoamPoint(system_->positions()[i]), cellOfId_[id]);
+            if (c >= 0) cellOfId_[id] = c;
+            else outside = true;
+        }
+        if (returnReduce(outside, orOp<bool>())) system_->redistribute();
+    }
+    DynamicList<waitingParticle> newlyWaiting;
+    DynamicList<waitingParticle>& waitingHere = exchange_ ? newlyWaiting : waiting_;
     const auto& ids = system_->ids();
     const auto& x = system_->positions();
     const auto& v = system_->velocities();
@@ -301,9 +322,18 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
             cellOfId_[ids[i]] = c;
             continue;
         }
-        // Which boundary did it cross?
-        const label facei = search_.findNearestBoundaryFace(xi, cellOfId_[ids[i]] >= 0 ? mesh_.cells()[cellOfId_[ids[i]]][0] : -1);
-        const label patchi = facei >= 0 ? mesh_.boundaryMesh().whichPatch(facei) : -1;
+        // Which boundary did it cross? (not a processor boundary: no
+        // processor found it)
+        label patchi = -1;
+        if (exchange_)
+        {
+            patchi = physicalPatchNear(xi);
+        }
+        else
+        {
+            const label facei = search_.findNearestBoundaryFace(xi, cellOfId_[ids[i]] >= 0 ? mesh_.cells()[cellOfId_[ids[i]]][0] : -1);
+            patchi = facei >= 0 ? mesh_.boundaryMesh().whichPatch(facei) : -1;
+        }
         const polyPatch* pp = patchi >= 0 ? &mesh_.boundaryMesh()[patchi] : nullptr;
         if (!pp || isA<wallPolyPatch>(*pp) || pp->coupled() || isA<emptyPolyPatch>(*pp))
         {
@@ -325,7 +355,7 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
             const vector n = pp->faceNormals()[0];
             const scalar shift = (average(inlet.faceCentres()) - xi) & n;
             // one radius inside the inlet
-            waiting_.append({label(ids[i]), xi + (shift + r[i])*n, toFoam(v[i]), r[i]});
+            waitingHere.append({label(ids[i]), xi + (shift + r[i])*n, toFoam(v[i]), r[i]});
         }
         cellOfId_[ids[i]] = -1;
     }
@@ -333,6 +363,7 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
     {
         system_->removeParticles(leaving);
     }
+    if (exchange_ && recycle_) gatherWaiting(newlyWaiting);
 }
 
 
@@ -342,14 +373,33 @@ void Foam::slurry::demCloudImpl<Dim>::reinjectWaiting()
     if (waiting_.empty()) return;
     const auto& x = system_->positions();
     const auto& r = system_->radii();
-    DynamicList<waitingParticle> still;
-    for (const waitingParticle& w : waiting_)
+    // Parallel: the list is the same on all processors; the lowest rank
+    // holding a waiting particle's inlet position decides, checking its
+    // own particles and ghosts
+    const label me = Pstream::myProcNo();
+    labelList holder(waiting_.size(), me);
+    if (exchange_)
     {
+        forAll(waiting_, k)
+        {
+            point xw = waiting_[k].position;
+            if (Dim == 2) xw.z() = zMid_;
+            holder[k] = locate(xw, -1) >= 0 ? me : labelMax;
+        }
+        Pstream::listCombineGather(holder, minEqOp<label>());
+        Pstream::listCombineScatter(holder);
+    }
+    const bool withGhosts = bool(exchange_);
+    boolList injected(waiting_.size(), false);
+    DynamicList<waitingParticle> still;
+    forAll(waiting_, k)
+    {
+        const waitingParticle& w = waiting_[k];
         point xw = w.position;
         if (Dim == 2) xw.z() = zMid_;
         const DemVec xd = toDem(xw);
-        bool free = locate(xw, -1) >= 0;
-        for (std::size_t i = 0; free && i < system_->size(); ++i)
+        bool free = holder[k] == me && locate(xw, -1) >= 0;
+        for (std::size_t i = 0; free && i < (withGhosts ? x.size() : system_->size()); ++i)
         {
             free = (x[i] - xd).norm() >= r[i] + w.radius;
         }
@@ -358,6 +408,7 @@ void Foam::slurry::demCloudImpl<Dim>::reinjectWaiting()
             still.append(w);
             continue;
         }
+        injected[k] = true;
         system_->addParticle(w.id, xd, toDem(w.velocity), w.radius, apparentRadiusRatio_*w.radius, density_);
         cellOfId_[w.id] = locate(xw, -1);
         KOfId_[w.id] = 0;  // it took no part in the last advance
@@ -368,6 +419,16 @@ void Foam::slurry::demCloudImpl<Dim>::reinjectWaiting()
             flipsOfId_[w.id] = 0;
         }
         ++nRecycled_;
+    }
+    if (exchange_)
+    {
+        Pstream::listCombineGather(injected, orEqOp<bool>());
+        Pstream::listCombineScatter(injected);
+        still.clear();
+        forAll(waiting_, k)
+        {
+            if (!injected[k]) still.append(waiting_[k]);
+        }
     }
     waiting_.transfer(still);
 }
@@ -409,7 +470,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     momentumImbalance_(0),
     frozen_(false),
     explicitDrag_(false),
-    explicitRatio_(0)
+    explicitRatio_(0),
+    globalCount_(0)
 {
     const dictionary& cd = couplingDict_;
     checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
@@ -469,6 +531,24 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     // system, then rebuild with the final settings.
     system_.reset(new dem::System<Dim>(config));
     readParticles();
+    globalCount_ = label(system_->size());
+    if (Pstream::parRun() && !(config.skin > 0))
+    {
+        // The automatic skin (a quarter of the largest apparent radius),
+        // fixed at start: every processor must use the same
+        double largest = 0;
+        for (const double a : system_->apparentRadii()) largest = std::max(largest, a);
+        config.skin = 0.25*returnReduce(largest, maxOp<scalar>());
+        if (!(config.skin > 0))
+        {
+            FatalErrorInFunction
+                << "a parallel run without particles needs an explicit skin (keyword skin, m,"
+                << " in constant/demProperties)" << exit(FatalError);
+        }
+        const dem::SystemState<Dim> state(system_->exportState());
+        system_.reset(new dem::System<Dim>(config));
+        system_->importState(state);
+    }
     if (collisionTime_ > 0 && system_->size())
     {
         scalar mSum = 0;
@@ -484,12 +564,15 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     }
     checkBoundaries(config);
     if (freshStart_) checkOverlaps(config);
+    // Parallel: each processor read all particles; it keeps its own
+    if (Pstream::parRun()) distributeAtStart();
 
     const dem::TimeStepLimit limit(system_->criticalTimeStep());
-    Info<< "DEM (" << Dim << "D): " << system_->size() << " particles, "
-        << config.walls.size() << " walls, substep "
+    Info<< "DEM (" << Dim << "D): " << returnReduce(label(system_->size()), sumOp<label>())
+        << " particles, " << config.walls.size() << " walls, substep "
         << mesh_.time().deltaTValue()/nSubsteps_ << " s (" << nSubsteps_
-        << " per fluid step), critical step " << limit.criticalStep << " s ("
+        << " per fluid step), critical step "
+        << returnReduce(limit.criticalStep, minOp<scalar>()) << " s ("
         << limit.mechanism.c_str() << ")" << nl << endl;
 
     // Continue an existing particle series (restart), dropping later files
@@ -513,7 +596,8 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     if (frozen_)
     {
         updateCouplingFields();
-        Info<< "DEM: " << system_->size() << " particles held fixed" << nl;
+        Info<< "DEM: " << returnReduce(label(system_->size()), sumOp<label>())
+            << " particles held fixed" << nl;
         reportExchange();
         return;
     }
@@ -541,19 +625,43 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << "DEM state is not finite at time " << mesh_.time().timeName() << ": " << e.what()
             << exit(FatalError);
     }
+    const label left0 = nLeft_, recycled0 = nRecycled_;
     handleParticlesOutsideMesh();
     reinjectWaiting();
+    if (Pstream::parRun())
+    {
+        // Removed or injected particles: the count to check migrations
+        // against, and ghosts made again for the porosity map
+        const label removed = returnReduce(nLeft_ - left0, sumOp<label>());
+        const label injected = returnReduce(nRecycled_ - recycled0, sumOp<label>());
+        globalCount_ += injected - removed;
+        if (removed + injected) system_->redistribute();
+    }
     updateCouplingFields();
 
     const dem::ContactCounts cc(system_->contactCounts());
-    Info<< "DEM: " << system_->size() << " particles, contacts " << cc.particleParticle
-        << " particle-particle " << cc.particleWall << " particle-wall, left " << nLeft_
-        << " recycled " << nRecycled_ << " waiting " << waiting_.size()
-        << ", kinetic energy " << system_->kineticEnergy() << " J" << nl;
+    Info<< "DEM: " << returnReduce(label(system_->size()), sumOp<label>())
+        << " particles, contacts " << returnReduce(label(cc.particleParticle), sumOp<label>())
+        << " particle-particle " << returnReduce(label(cc.particleWall), sumOp<label>())
+        << " particle-wall, left " << returnReduce(nLeft_, sumOp<label>())
+        << " recycled " << returnReduce(nRecycled_, sumOp<label>()) << " waiting " << waiting_.size()
+        << ", kinetic energy " << returnReduce(system_->kineticEnergy(), sumOp<scalar>()) << " J" << nl;
     if (explicitDrag_)
     {
-        Info<< "DEM: explicit drag, largest deltaT/(2 tau_m) " << explicitRatio_
-            << " (stable below 1)" << nl;
+        Info<< "DEM: explicit drag, largest deltaT/(2 tau_m) "
+            << returnReduce(explicitRatio_, maxOp<scalar>()) << " (stable below 1)" << nl;
+    }
+    if (exchange_)
+    {
+        const typename exchange::counters& c = exchange_->stats;
+        const scalar steps = returnReduce(scalar(c.substeps), maxOp<scalar>());
+        Info<< "DEM parallel: migrated " << returnReduce(c.migrated, sumOp<label>())
+            << ", rebuilds " << c.rebuilds << ", per substep "
+            << returnReduce(c.ghostBytes, sumOp<scalar>())/max(steps, scalar(1)) << " ghost bytes in "
+            << returnReduce(c.ghostMessages, sumOp<scalar>())/max(steps, scalar(1)) << " messages; rebuilds "
+            << returnReduce(c.migrateBytes, sumOp<scalar>()) << " bytes in "
+            << returnReduce(c.migrateMessages, sumOp<scalar>()) << " messages; "
+            << c.reductions << " reductions (since start)" << nl;
     }
     reportExchange();
 }
@@ -603,17 +711,40 @@ void Foam::slurry::demCloudImpl<Dim>::mapPorosity()
     List<point> centres;
     scalarList radii;
     labelList cells;
-    particleCells(centres, radii, cells);
     const scalarField& V = mesh_.V();
     scalarField solid(mesh_.nCells(), Zero);
-    porosity_->solidVolume(centres, radii, cells, search_, solid);
-    mappedVolume_ = sum(solid);
+    const label nOwned = label(system_->size());
+    if (exchange_)
+    {
+        // Owned particles and ghosts: each processor maps the parts of the
+        // spheres inside its cells; what no processor placed (outside the
+        // whole mesh) goes to the owner's centre cell, as in serial
+        particleCellsWithGhosts(centres, radii, cells);
+        scalarList placed(centres.size(), Zero);
+        porosity_->solidVolume(centres, radii, cells, search_, solid, &placed);
+        const scalarList ghostPlaced(SubList<scalar>(placed, centres.size() - nOwned, nOwned));
+        scalarList remote(nOwned, Zero);
+        exchange_->sumToOwners(ghostPlaced, remote);
+        for (label i = 0; i < nOwned; ++i)
+        {
+            const scalar Vp = sphereVolume(radii[i]);
+            const scalar rest = Vp - placed[i] - remote[i];
+            if (rest > 1e-12*Vp) solid[cells[i]] += rest;
+        }
+    }
+    else
+    {
+        particleCells(centres, radii, cells);
+        porosity_->solidVolume(centres, radii, cells, search_, solid);
+    }
+    mappedVolume_ = gSum(solid);
     particleVolume_ = 0;
-    for (const scalar r : radii) particleVolume_ += sphereVolume(r);
+    for (label i = 0; i < nOwned; ++i) particleVolume_ += sphereVolume(radii[i]);
+    reduce(particleVolume_, sumOp<scalar>());
 
     scalarField& eps = fields_.porosity.primitiveFieldRef();
     eps = 1 - solid/V;
-    clippedVolume_ = sum(max(porosityMin_ - eps, scalar(0))*V);
+    clippedVolume_ = gSum(max(porosityMin_ - eps, scalar(0))*V);
     eps = max(eps, porosityMin_);
     fields_.porosity.correctBoundaryConditions();
 }
@@ -655,7 +786,8 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     fields_.particleDragCoeff.correctBoundaryConditions();
     fields_.particleForceExplicit.correctBoundaryConditions();
 
-    const vector fluidTotal = sum((Fc - Kc*U)*V);
+    const vector fluidTotal = gSum((Fc - Kc*U)*V);
+    reduce(totalDrag, sumOp<vector>());
     momentumImbalance_ = mag(fluidTotal + totalDrag)/max(mag(totalDrag), VSMALL);
 }
 
@@ -675,7 +807,8 @@ namespace slurry
 
 void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
 {
-    const fileName file(runTime.timePath()/"particles");
+    // (parallel: the undecomposed <case>/<time>/particles)
+    const fileName file(runTime.globalPath()/runTime.timeName()/"particles");
     if (isFile(file)) return;
     const word prev(previousCompleteTime(runTime));
     if (prev.empty())
@@ -687,7 +820,7 @@ void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
             << exit(FatalError);
     }
     FatalErrorInFunction
-        << "time directory " << runTime.timePath() << " has no particles file: it is"
+        << "time directory " << runTime.globalPath()/runTime.timeName() << " has no particles file: it is"
         << " incomplete (a run stopped while writing it; slurryDemFoam writes the"
         << " particles last, under a temporary name" << (isFile(file + ".tmp") ? ", left there" : "")
         << ")." << nl << restartHint(runTime).c_str() << exit(FatalError);

@@ -122,6 +122,20 @@ class demCloudImpl
 
     mutable vtk::seriesWriter series_;
 
+    // Parallel runs (demCloudParallel.C)
+
+        //- The DEM's DomainExchange over Pstream: migration of particles
+        //  between processors, ghost copies near processor boundaries
+        class exchange;
+        friend class exchange;
+        std::unique_ptr<exchange> exchange_;
+        //- Particles in the whole run (all processors): every migration
+        //  checks that none was lost or doubled
+        label globalCount_;
+        //- Contact history read at start (parallel: applied by the DEM
+        //  once the ghosts exist)
+        std::vector<dem::ContactHistoryRecord> startHistory_;
+
 
     // Private helpers
 
@@ -164,6 +178,43 @@ class demCloudImpl
             scalar tauM, label celli
         );
         void writeVtk() const;
+        //- Parallel: keep the particles of this processor's sub-domain
+        //  (each particle on exactly one processor), attach the exchange
+        void distributeAtStart();
+        //- Parallel: the patch a particle left the whole mesh through
+        //  (nearest face of a non-processor patch), or -1
+        label physicalPatchNear(const point& x) const;
+        //- Parallel: waiting particles of all processors to all of them
+        //  (one replicated list), and the re-injection by the processor
+        //  that holds the inlet position
+        void gatherWaiting(const DynamicList<waitingParticle>& newlyWaiting);
+        //- Parallel: the owned particles and ghosts for the porosity map
+        //  (ghost centres at their image nearest to this sub-domain)
+        void particleCellsWithGhosts
+        (
+            List<point>& centres, scalarList& radii, labelList& cells
+        ) const;
+        //- Particle data of all processors on the master, by id
+        struct gathered
+        {
+            labelList id;
+            pointField position;
+            vectorField velocity, omega, force, torque;
+            scalarField radius;
+            labelList contacts;
+            labelList hp, hq;
+            boolList hw;
+            vectorField hs;
+            vectorField reference;
+            bool forcesValid = false;
+            scalar demTime = 0;
+            label left = 0, recycled = 0;
+        };
+        void gatherParticles(gathered& g, bool withHistory) const;
+        //- This processor's particles and DEM state, in the DEM's order
+        void localParticles(gathered& g) const;
+        //- The particles file's entries
+        bool writeParticles(Ostream& os, const gathered& g) const;
         void particleCells(List<point>& centres, scalarList& radii, labelList& cells) const;
         //- Solid volume to the porosity field
         void mapPorosity();

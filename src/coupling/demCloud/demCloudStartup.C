@@ -14,7 +14,16 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
 {
     // A truncated or garbled file stops with its name and the previous
     // complete time, not only the parser's complaint
-    const fileName path(mesh_.time().timePath()/"particles");
+    // Parallel runs read the undecomposed <case>/<time>/particles
+    const fileName path(mesh_.time().globalPath()/mesh_.time().timeName()/"particles");
+    if (Pstream::parRun() && returnReduce(isFile(mesh_.time().timePath()/"particles"), orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "a processor directory has a particles file (" << mesh_.time().timePath()/"particles"
+            << " or another processor's): parallel runs read and write the undecomposed "
+            << path << " only." << nl << "    Remove processor*/" << mesh_.time().timeName()
+            << "/particles" << exit(FatalError);
+    }
     autoPtr<IOdictionary> filePtr;
     label n = 0;
     labelList id;
@@ -26,7 +35,13 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     {
         filePtr.reset(new IOdictionary
         (
-            IOobject("particles", mesh_.time().timeName(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false)
+            IOobject
+            (
+                "particles",
+                // parallel: the case's time directory (an absolute instance)
+                Pstream::parRun() ? fileName(path.path()) : fileName(mesh_.time().timeName()),
+                mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false
+            )
         ));
         const dictionary& f = filePtr();
         n = f.get<label>("nParticles");
@@ -105,8 +120,10 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         }
         point x = position[i];
         if (Dim == 2) x.z() = zMid_;
-        const label c = locate(x, -1);
-        if (c < 0)
+        // Parallel: every processor adds all particles; distributeAtStart
+        // keeps each processor's own and checks that none is outside
+        const label c = Pstream::parRun() ? -2 : locate(x, -1);
+        if (c == -1)
         {
             if (nOutside++ < 5)
             {
@@ -114,7 +131,7 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
             }
             continue;
         }
-        cellOfId_[id[i]] = c;
+        cellOfId_[id[i]] = max(c, label(-1));
         const dem::Index k = system_->addParticle
         (
             id[i], toDem(x), toDem(velocity[i]), radius[i], apparentRadiusRatio_*radius[i], density_
@@ -151,6 +168,8 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         {
             records[i] = {hp[i], hq[i], bool(hw[i]), {hs[i].x(), hs[i].y(), hs[i].z()}};
         }
+        // Parallel: contacts between processors need the ghosts
+        if (Pstream::parRun()) startHistory_ = records;
         if (file.found("force"))
         {
             // The integrator's own state too: the restart continues
@@ -309,7 +328,7 @@ Foam::slurry::demCloudImpl<Dim>::findOverlaps
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>& config)
 {
-    const fileName file(mesh_.time().timePath()/"particles");
+    const fileName file(mesh_.time().globalPath()/mesh_.time().timeName()/"particles");
     const overlapSummary start(findOverlaps(*system_, overlapTolerance_));
     if (!start.count) return;
     if (!relaxOverlaps_)
@@ -373,14 +392,15 @@ void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>
         const DemVec xNew = relax.positions()[at[idi]];
         moved = max(moved, scalar((xNew - system_->positions()[i]).norm()/system_->radii()[i]));
         system_->setPosition(i, xNew);
-        const label c = locate(toFoamPoint(xNew), cellOfId_[idi]);
-        if (c < 0)
+        // (parallel: distributeAtStart locates them all)
+        const label c = Pstream::parRun() ? -2 : locate(toFoamPoint(xNew), cellOfId_[idi]);
+        if (c == -1)
         {
             FatalErrorInFunction
                 << "relaxOverlaps pushed particle id " << idi << " out of the mesh, to "
                 << toFoamPoint(xNew) << ": seed fewer particles (seedParticles)" << exit(FatalError);
         }
-        cellOfId_[idi] = c;
+        cellOfId_[idi] = max(c, label(-1));
     }
     Info<< "relaxOverlaps: " << start.count << " pairs overlapped by more than overlapTolerance "
         << overlapTolerance_ << " (largest " << start.relative << " of the smaller radius, ids "

@@ -62,14 +62,20 @@ public:
     );
 
     //- Solid volume [m3] per cell of spheres with these centres, radii
-    //  and centre cells (search: for locating sample points)
+    //  and centre cells (search: for locating sample points).
+    //  Parallel runs pass placed: spheres with cell -1 are then ghosts
+    //  (centre on another processor) that add the parts of their volume
+    //  inside local cells; parts of owned spheres outside the local mesh
+    //  are left out (not given to the centre cell); placed[i] returns the
+    //  volume of sphere i mapped here. Collective (every processor calls)
     virtual void solidVolume
     (
         const UList<point>& centres,
         const UList<scalar>& radii,
         const labelUList& cells,
         const meshSearch& search,
-        scalarField& volume
+        scalarField& volume,
+        scalarList* placed = nullptr
     ) const = 0;
 };
 

@@ -26,16 +26,24 @@ static scalar sphereVolume(scalar r)
     return 4.0/3.0*constant::mathematical::pi*r*r*r;
 }
 
-//- All of each sphere's volume in the cell of its centre
+//- All of each sphere's volume in the cell of its centre (ghosts, cell
+//  -1, have their centre cell on another processor: nothing here)
 static void centreCellVolume
 (
-    const UList<scalar>& radii, const labelUList& cells, scalarField& volume
+    const UList<scalar>& radii, const labelUList& cells, scalarField& volume,
+    scalarList* placed
 )
 {
     volume = 0;
     forAll(radii, i)
     {
+        if (cells[i] < 0)
+        {
+            if (placed) (*placed)[i] = 0;
+            continue;
+        }
         volume[cells[i]] += sphereVolume(radii[i]);
+        if (placed) (*placed)[i] = sphereVolume(radii[i]);
     }
 }
 
@@ -48,10 +56,11 @@ public:
     void solidVolume
     (
         const UList<point>&, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch&, scalarField& volume
+        const labelUList& cells, const meshSearch&, scalarField& volume,
+        scalarList* placed
     ) const
     {
-        centreCellVolume(radii, cells, volume);
+        centreCellVolume(radii, cells, volume, placed);
     }
 };
 
@@ -88,7 +97,7 @@ public:
     (
         const UList<point>& centres, const UList<scalar>& radii,
         const labelUList& cells, const meshSearch& search,
-        scalarField& volume
+        scalarField& volume, scalarList* placed
     ) const
     {
         volume = 0;
@@ -99,31 +108,60 @@ public:
         const vectorField& Sf = mesh_.faceAreas();
         const vectorField& Cf = mesh_.faceCentres();
         const labelList& own = mesh_.faceOwner();
+        // Parallel: this processor's cells only (ghost spheres that do
+        // not reach them need no search)
+        const boundBox local(mesh_.points(), false);
         forAll(radii, i)
         {
-            // A sphere inside its cell (the common case) needs no sampling;
-            // the empty direction's faces are no boundary to a 2D particle
-            bool inside = true;
-            for (const label f : mesh_.cells()[cells[i]])
+            const bool ghost = cells[i] < 0;
+            if (placed) (*placed)[i] = 0;
+            if (ghost)
             {
-                const vector n = (own[f] == cells[i] ? 1 : -1)*Sf[f]/mag(Sf[f]);
-                if (twoD && mag(n[emptyDir]) > 0.5) continue;
-                inside = inside && ((Cf[f] - centres[i]) & n) >= radii[i];
+                const point nearest = local.nearest(centres[i]);
+                vector d = nearest - centres[i];
+                if (twoD) d[emptyDir] = 0;
+                if (mag(d) >= radii[i]) continue;
             }
-            if (inside)
+            else
             {
-                volume[cells[i]] += sphereVolume(radii[i]);
-                continue;
+                // A sphere inside its cell (the common case) needs no
+                // sampling; the empty direction's faces are no boundary to
+                // a 2D particle
+                bool inside = true;
+                for (const label f : mesh_.cells()[cells[i]])
+                {
+                    const vector n = (own[f] == cells[i] ? 1 : -1)*Sf[f]/mag(Sf[f]);
+                    if (twoD && mag(n[emptyDir]) > 0.5) continue;
+                    inside = inside && ((Cf[f] - centres[i]) & n) >= radii[i];
+                }
+                if (inside)
+                {
+                    volume[cells[i]] += sphereVolume(radii[i]);
+                    if (placed) (*placed)[i] = sphereVolume(radii[i]);
+                    continue;
+                }
             }
             const scalar w = sphereVolume(radii[i])/offsets_.size();
+            scalar here = 0;
             for (const vector& o : offsets_)
             {
                 point x = centres[i] + radii[i]*o;
                 if (twoD) x[emptyDir] = centres[i][emptyDir];
-                label c = search.findCell(x, cells[i], false);
-                // Points beyond walls or patches stay with the centre cell
-                volume[c >= 0 ? c : cells[i]] += w;
+                const label c = ghost ? search.findCell(x, -1, true) : search.findCell(x, cells[i], false);
+                if (c >= 0)
+                {
+                    volume[c] += w;
+                    here += w;
+                }
+                else if (!placed)
+                {
+                    // Points beyond walls or patches stay with the centre
+                    // cell (parallel: the owner adds what no processor
+                    // placed)
+                    volume[cells[i]] += w;
+                }
             }
+            if (placed) (*placed)[i] = here;
         }
     }
 };
@@ -181,16 +219,29 @@ public:
     (
         const UList<point>&, const UList<scalar>& radii,
         const labelUList& cells, const meshSearch&,
-        scalarField& volume
+        scalarField& volume, scalarList* placed
     ) const
     {
-        centreCellVolume(radii, cells, volume);
-        if (radii.empty()) return;
+        // The diffusion below is conservative: each owned sphere counts
+        // as placed whole (ghosts add nothing; the fluxes cross processor
+        // boundaries)
+        centreCellVolume(radii, cells, volume, placed);
+        scalar radiusSum = 0;
+        label nOwned = 0;
+        forAll(radii, i)
+        {
+            if (cells[i] < 0) continue;
+            radiusSum += radii[i];
+            ++nOwned;
+        }
+        reduce(radiusSum, sumOp<scalar>());
+        reduce(nOwned, sumOp<label>());
+        if (!nOwned) return;
 
         // Diffuse the solid fraction for a time T with D = 1, so that the
         // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
         // with zero-flux walls: conservative to round-off.
-        const scalar d = 2*gAverage(scalarField(radii));
+        const scalar d = 2*radiusSum/nOwned;
         const scalar T = 0.5*sqr(bandwidth_*d);
         volScalarField phi
         (

@@ -468,9 +468,13 @@ bool Foam::functionObjects::channelStats::write()
     if (foundObject<slurry::demCloud>("particles"))
     {
         const auto& cloud = lookupObject<slurry::demCloud>("particles");
+        // Per processor in parallel runs: summed (a contact between
+        // processors is counted by one of them)
         contacts = cloud.contactCounts();
-        nLeft = cloud.nLeft();
-        nRecycled = cloud.nRecycled();
+        nLeft = returnReduce(cloud.nLeft(), sumOp<label>());
+        nRecycled = returnReduce(cloud.nRecycled(), sumOp<label>());
+        reduce(contacts.first(), sumOp<label>());
+        reduce(contacts.second(), sumOp<label>());
     }
     const scalar ratio =
         mag(fluidVelocity_) > VSMALL ? sandVelocity_/fluidVelocity_ : 0;

@@ -114,6 +114,15 @@ std::size_t System<Dim>::removeParticles(const std::vector<std::size_t>& indices
 }
 
 template<int Dim>
+std::size_t System<Dim>::handOverParticles(const std::vector<std::size_t>& indices)
+{
+    const bool forcesWereValid = forcesValid_;
+    const std::size_t count = removeParticles(indices);
+    forcesValid_ = forcesWereValid;
+    return count;
+}
+
+template<int Dim>
 std::size_t System<Dim>::removeParticlesById(const std::vector<ParticleId>& ids)
 {
     std::vector<ParticleId> wanted(ids);

@@ -237,8 +237,10 @@ SystemState<Dim> System<Dim>::exportState() const
     s.force = owned(p.force);
     s.angularVelocity = owned(p.angularVelocity);
     s.torque = owned(p.torque);
+    // Forces are per particle: valid without the list too (an import
+    // then builds a list of its own)
     const bool ownList = listValid_ && ghosts_ == 0 && !exchange_;
-    s.forcesValid = forcesValid_ && ownList;
+    s.forcesValid = forcesValid_ && (listValid_ || ghosts_ > 0);
     if (ownList) s.referencePosition = neighbours_.referencePosition;
     s.contacts = exportContactHistory();
     return s;
@@ -273,6 +275,13 @@ void System<Dim>::importState(const SystemState<Dim>& s)
         p.position = s.referencePosition;
         rebuild();
         p.position = s.position;
+        forcesValid_ = true;
+    }
+    else if (s.forcesValid && s.referencePosition.empty() && p.size() > 0)
+    {
+        // Forces of the current positions (a distributed run's output):
+        // a list of this System's own, the forces kept
+        if (!exchange_) rebuild();
         forcesValid_ = true;
     }
     importContactHistory(s.contacts);

@@ -72,6 +72,9 @@ public:
     std::size_t removeParticles(const std::vector<std::size_t>& indices);
     // The same by id; ids not present are ignored.
     std::size_t removeParticlesById(const std::vector<ParticleId>& ids);
+    // Distributed start: removes particles that another process owns and
+    // that come back as ghosts, so the forces of the others stay valid.
+    std::size_t handOverParticles(const std::vector<std::size_t>& indices);
 
     // Owned particles (in a distributed System ghosts follow them in the
     // arrays below: positions()[size() + g] is ghost g).

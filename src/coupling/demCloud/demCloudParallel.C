@@ -1,0 +1,843 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    demCloudImpl in parallel runs (mpirun -np N slurryDemFoam -parallel):
+    the DEM's DomainExchange over OpenFOAM's Pstream, the distribution of
+    the particles at start-up and the gathering for output.
+
+    Ownership: a processor owns the particles whose centre lies in one of
+    its cells. The DEM migrates particles and refreshes the ghosts at each
+    neighbour-list rebuild (some particle moved more than half the skin
+    since the last one, reduced over processors), and the coupling once
+    more after every fluid step (so that every particle is in a local cell
+    for the fluid coupling). A particle outside the local mesh is sent to
+    every processor whose sub-domain bounding box contains it (a search
+    over all processors' boxes, so no particle is missed by a neighbour
+    search); the processors that find it in a cell claim it and the lowest
+    claiming rank keeps it. Particles no processor finds stay where they
+    are (they left the whole mesh: the coupling removes or stops as in a
+    serial run). After each migration the global count and the balance of
+    ids sent and received are checked: a mismatch stops the run.
+
+    Ghosts: an owned particle whose centre is closer than
+    2 x (largest apparent radius) + skin to the bounding box of another
+    processor's sub-domain (minimum image along periodic axes) is copied
+    there at each rebuild; its position, velocity and spin are sent every
+    DEM substep (non-blocking point-to-point messages to the neighbours
+    only).
+
+    Included by demCloudImpl.C (one translation unit, one instantiation).
+
+\*---------------------------------------------------------------------------*/
+
+#include "PstreamBuffers.H"
+#include "processorPolyPatch.H"
+
+namespace
+{
+// Stream a DEM vector or spin component by component
+template<int D>
+void putVec(Foam::Ostream& os, const slurry::dem::Vec<D>& v)
+{
+    for (int k = 0; k < D; ++k) os << v[k];
+}
+template<int D>
+void getVec(Foam::Istream& is, slurry::dem::Vec<D>& v)
+{
+    for (int k = 0; k < D; ++k) is >> v[k];
+}
+void putSpin(Foam::Ostream& os, double s) { os << s; }
+void putSpin(Foam::Ostream& os, const slurry::dem::Vec3& s) { putVec<3>(os, s); }
+void getSpin(Foam::Istream& is, double& s) { is >> s; }
+void getSpin(Foam::Istream& is, slurry::dem::Vec3& s) { getVec<3>(is, s); }
+// Spin in a flat buffer
+void packSpin(double*& b, double s) { *b++ = s; }
+void packSpin(double*& b, const slurry::dem::Vec3& s) { for (int k = 0; k < 3; ++k) *b++ = s[k]; }
+void unpackSpin(const double*& b, double& s) { s = *b++; }
+void unpackSpin(const double*& b, slurry::dem::Vec3& s) { for (int k = 0; k < 3; ++k) s[k] = *b++; }
+}
+
+
+template<int Dim>
+class Foam::slurry::demCloudImpl<Dim>::exchange
+:
+    public dem::DomainExchange<Dim>
+{
+    using DemVec = dem::Vec<Dim>;
+    static constexpr int spinSize = Dim == 2 ? 1 : 3;
+    static constexpr int stateSize = 2*Dim + spinSize;
+
+    demCloudImpl<Dim>& cloud_;
+    const label nProcs_;
+    const label me_;
+
+    //- Bounding box of each processor's cells (DEM coordinates)
+    List<DemVec> lower_, upper_;
+    //- Periodic lengths (0: not periodic)
+    DemVec period_;
+
+    //- Owned indices sent as ghosts to each processor, and the number of
+    //  ghosts received from each (in rank order), since the last rebuild
+    List<DynamicList<label>> sendGhosts_;
+    labelList recvGhosts_;
+
+    //- Ghost range of the last rebuild [m]
+    scalar range_;
+
+public:
+
+    // Communication statistics (this processor, since the start)
+    struct counters
+    {
+        label substeps = 0, rebuilds = 0;
+        scalar ghostBytes = 0, ghostMessages = 0;
+        scalar migrateBytes = 0, migrateMessages = 0;
+        scalar reductions = 0;
+        label migrated = 0;
+    } stats;
+
+    explicit exchange(demCloudImpl<Dim>& cloud)
+    :
+        cloud_(cloud),
+        nProcs_(Pstream::nProcs()),
+        me_(Pstream::myProcNo()),
+        lower_(nProcs_),
+        upper_(nProcs_),
+        period_(DemVec::Zero()),
+        sendGhosts_(nProcs_),
+        recvGhosts_(nProcs_, 0),
+        range_(0)
+    {
+        const boundBox local(cloud.mesh_.points(), false);
+        List<boundBox> boxes(nProcs_);
+        boxes[me_] = local;
+        Pstream::gatherList(boxes);
+        Pstream::scatterList(boxes);
+        forAll(boxes, p)
+        {
+            lower_[p] = cloud.toDem(boxes[p].min());
+            upper_[p] = cloud.toDem(boxes[p].max());
+        }
+        const dem::SystemConfig<Dim>& c = cloud.system_->config();
+        for (int k = 0; k < Dim; ++k)
+        {
+            if (c.periodic[k]) period_[k] = c.boxUpper[k] - c.boxLower[k];
+        }
+    }
+
+    scalar range() const { return range_; }
+
+    //- Distance from x to processor p's box, nearest periodic image
+    scalar distanceToBox(const DemVec& x, label p) const
+    {
+        scalar d2 = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            scalar best = GREAT;
+            for (int image = -1; image <= 1; ++image)
+            {
+                if (image != 0 && period_[k] == 0) continue;
+                const scalar xk = x[k] + image*period_[k];
+                best = min(best, max(max(lower_[p][k] - xk, xk - upper_[p][k]), scalar(0)));
+            }
+            d2 += best*best;
+        }
+        return std::sqrt(d2);
+    }
+
+    //- Distance between the boxes of processors p and q
+    scalar boxDistance(label p, label q) const
+    {
+        scalar d2 = 0;
+        for (int k = 0; k < Dim; ++k)
+        {
+            scalar best = GREAT;
+            for (int image = -1; image <= 1; ++image)
+            {
+                if (image != 0 && period_[k] == 0) continue;
+                const scalar s = image*period_[k];
+                best = min(best, max(max(lower_[p][k] - (upper_[q][k] + s), (lower_[q][k] + s) - upper_[p][k]), scalar(0)));
+            }
+            d2 += best*best;
+        }
+        return std::sqrt(d2);
+    }
+
+    //- Nearest image of x to this processor's box (mesh searches)
+    DemVec nearestImage(const DemVec& x) const
+    {
+        DemVec y = x;
+        for (int k = 0; k < Dim; ++k)
+        {
+            if (period_[k] == 0) continue;
+            const scalar mid = 0.5*(lower_[me_][k] + upper_[me_][k]);
+            y[k] -= period_[k]*std::round((y[k] - mid)/period_[k]);
+        }
+        return y;
+    }
+
+    bool any(bool local)
+    {
+        ++stats.reductions;
+        return returnReduce(local, orOp<bool>());
+    }
+
+    double minimum(double local)
+    {
+        ++stats.reductions;
+        return returnReduce(local, minOp<scalar>());
+    }
+
+    void migrate
+    (
+        const dem::System<Dim>& system,
+        const std::vector<dem::ContactHistoryRecord>& history,
+        dem::Migration<Dim>& migration
+    )
+    {
+        ++stats.rebuilds;
+        const auto& ids = system.ids();
+        const auto& x = system.positions();
+        demCloudImpl<Dim>& c = cloud_;
+
+        // Owned particles no longer in a local cell: candidates are the
+        // processors whose box holds them (tolerance for points on faces)
+        DynamicList<label> outside;
+        List<DynamicList<label>> sendTo(nProcs_);
+        for (std::size_t i = 0; i < system.size(); ++i)
+        {
+            const label id = ids[i];
+            const label cell = c.locate(c.toFoamPoint(x[i]), c.cellOfId_[id]);
+            if (cell >= 0)
+            {
+                c.cellOfId_[id] = cell;
+                continue;
+            }
+            outside.append(label(i));
+            for (label p = 0; p < nProcs_; ++p)
+            {
+                if (p == me_) continue;
+                const scalar tol = 1e-9*(upper_[p] - lower_[p]).norm();
+                if (distanceToBox(x[i], p) <= tol) sendTo[p].append(label(i));
+            }
+        }
+
+        // Their contact history goes with them, keyed by id
+        std::vector<std::pair<label, label>> idToProc;  // (id, processor)
+        forAll(sendTo, p)
+        {
+            for (const label i : sendTo[p]) idToProc.push_back({label(ids[i]), p});
+        }
+        std::sort(idToProc.begin(), idToProc.end());
+        List<DynamicList<label>> historyTo(nProcs_);
+        auto procsOf = [&](label id, DynamicList<label>& procs)
+        {
+            auto it = std::lower_bound(idToProc.begin(), idToProc.end(), std::make_pair(id, label(-1)));
+            for (; it != idToProc.end() && it->first == id; ++it) procs.append(it->second);
+        };
+        if (!idToProc.empty())
+        {
+            DynamicList<label> procs;
+            for (std::size_t r = 0; r < history.size(); ++r)
+            {
+                procs.clear();
+                procsOf(label(history[r].particle), procs);
+                if (!history[r].isWall) procsOf(label(history[r].partner), procs);
+                forAll(procs, k)
+                {
+                    bool seen = false;
+                    for (label m = 0; m < k; ++m) seen = seen || procs[m] == procs[k];
+                    if (!seen) historyTo[procs[k]].append(label(r));
+                }
+            }
+        }
+
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        const bool explicitDrag = c.explicitDrag_;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (sendTo[p].empty()) continue;
+            UOPstream os(p, buffers);
+            os << label(sendTo[p].size());
+            for (const label i : sendTo[p])
+            {
+                const dem::ParticleRecord<Dim> r(system.particleRecord(i));
+                const label id = label(r.id);
+                os << id << r.radius << r.apparentRadius << r.inverseMass << r.inverseInertia;
+                putVec<Dim>(os, r.position);
+                putVec<Dim>(os, r.velocity);
+                putVec<Dim>(os, r.force);
+                putSpin(os, r.angularVelocity);
+                putSpin(os, r.torque);
+                os << r.dragCoefficient;
+                putVec<Dim>(os, r.fluidVelocity);
+                putVec<Dim>(os, r.externalForce);
+                putVec<Dim>(os, r.dragImpulse);
+                // The coupling's own per-particle data of this fluid step
+                os << c.cellOfId_[id] << c.KOfId_[id] << c.uFluidOfId_[id];
+                if (explicitDrag)
+                {
+                    os << c.dragOfId_[id] << c.slipOfId_[id] << c.flipsOfId_[id];
+                }
+            }
+            os << label(historyTo[p].size());
+            for (const label r : historyTo[p])
+            {
+                const dem::ContactHistoryRecord& h = history[r];
+                os << label(h.particle) << label(h.partner) << h.isWall
+                   << h.stretch[0] << h.stretch[1] << h.stretch[2];
+            }
+        }
+        labelList recvSizes;
+        buffers.finishedSends(recvSizes);
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (recvSizes[p])
+            {
+                stats.migrateBytes += recvSizes[p];
+                ++stats.migrateMessages;
+            }
+        }
+
+        // Received: claimed if in a local cell
+        struct arrival
+        {
+            dem::ParticleRecord<Dim> record;
+            label cell;
+            scalar K;
+            vector uFluid, drag, slip;
+            label flips;
+        };
+        DynamicList<arrival> claimed;
+        DynamicList<dem::ContactHistoryRecord> arrivingHistory;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (p == me_ || !recvSizes[p]) continue;
+            UIPstream is(p, buffers);
+            label n;
+            is >> n;
+            for (label k = 0; k < n; ++k)
+            {
+                arrival a;
+                dem::ParticleRecord<Dim>& r = a.record;
+                label id, oldCell;
+                is >> id >> r.radius >> r.apparentRadius >> r.inverseMass >> r.inverseInertia;
+                r.id = id;
+                getVec<Dim>(is, r.position);
+                getVec<Dim>(is, r.velocity);
+                getVec<Dim>(is, r.force);
+                getSpin(is, r.angularVelocity);
+                getSpin(is, r.torque);
+                is >> r.dragCoefficient;
+                getVec<Dim>(is, r.fluidVelocity);
+                getVec<Dim>(is, r.externalForce);
+                getVec<Dim>(is, r.dragImpulse);
+                is >> oldCell >> a.K >> a.uFluid;
+                a.drag = Zero;
+                a.slip = Zero;
+                a.flips = 0;
+                if (explicitDrag) is >> a.drag >> a.slip >> a.flips;
+                a.cell = c.search_.findCell(c.toFoamPoint(r.position), -1, true);
+                if (a.cell >= 0) claimed.append(a);
+            }
+            label nh;
+            is >> nh;
+            for (label k = 0; k < nh; ++k)
+            {
+                label particle, partner;
+                dem::ContactHistoryRecord h;
+                is >> particle >> partner >> h.isWall >> h.stretch[0] >> h.stretch[1] >> h.stretch[2];
+                h.particle = particle;
+                h.partner = partner;
+                arrivingHistory.append(h);
+            }
+        }
+
+        // The lowest claiming rank keeps a particle
+        List<labelList> claims(nProcs_);
+        claims[me_].setSize(claimed.size());
+        forAll(claimed, k) claims[me_][k] = label(claimed[k].record.id);
+        Pstream::gatherList(claims);
+        Pstream::scatterList(claims);
+        std::vector<std::pair<label, label>> owner;  // (id, lowest rank)
+        forAll(claims, p)
+        {
+            for (const label id : claims[p]) owner.push_back({id, p});
+        }
+        std::sort(owner.begin(), owner.end());
+        auto ownerOf = [&](label id)
+        {
+            auto it = std::lower_bound(owner.begin(), owner.end(), std::make_pair(id, label(-1)));
+            return (it != owner.end() && it->first == id) ? it->second : label(-1);
+        };
+
+        scalar idBalance = 0;
+        label nLeaving = 0, nArriving = 0;
+        for (const label i : outside)
+        {
+            const label p = ownerOf(label(ids[i]));
+            if (p < 0 || p == me_) continue;  // found by none: left the mesh
+            migration.leaving.push_back(std::size_t(i));
+            idBalance += ids[i];
+            ++nLeaving;
+            c.cellOfId_[ids[i]] = -1;
+        }
+        for (const arrival& a : claimed)
+        {
+            const label id = label(a.record.id);
+            if (ownerOf(id) != me_) continue;
+            migration.arriving.push_back(a.record);
+            idBalance -= id;
+            ++nArriving;
+            c.cellOfId_[id] = a.cell;
+            c.KOfId_[id] = a.K;
+            c.uFluidOfId_[id] = a.uFluid;
+            if (explicitDrag)
+            {
+                if (c.dragOfId_.size() < c.KOfId_.size())
+                {
+                    c.dragOfId_.setSize(c.KOfId_.size(), Zero);
+                    c.slipOfId_.setSize(c.KOfId_.size(), Zero);
+                    c.flipsOfId_.setSize(c.KOfId_.size(), 0);
+                }
+                c.dragOfId_[id] = a.drag;
+                c.slipOfId_[id] = a.slip;
+                c.flipsOfId_[id] = a.flips;
+            }
+        }
+        migration.arrivingHistory.assign(arrivingHistory.begin(), arrivingHistory.end());
+        stats.migrated += nArriving;
+
+        // Never lose a particle silently
+        const label nOwned = label(system.size()) - nLeaving + nArriving;
+        const vector check = returnReduce
+        (
+            vector(nOwned, nLeaving - nArriving, idBalance), sumOp<vector>()
+        );
+        ++stats.reductions;
+        if (label(check.x()) != c.globalCount_ || check.y() != 0 || check.z() != 0)
+        {
+            FatalErrorInFunction
+                << "particle migration between processors at time " << c.mesh_.time().timeName()
+                << " lost or doubled particles: " << label(check.x()) << " particles on all"
+                << " processors after it, " << c.globalCount_ << " expected; "
+                << label(check.y()) << " more sent than received (id balance " << check.z()
+                << ")" << exit(FatalError);
+        }
+    }
+
+    void makeGhosts
+    (
+        const dem::System<Dim>& system,
+        std::vector<dem::GhostParticle<Dim>>& ghosts
+    )
+    {
+        const auto& x = system.positions();
+        scalar largest = 0;
+        for (std::size_t i = 0; i < system.size(); ++i)
+        {
+            largest = max(largest, system.apparentRadii()[i]);
+        }
+        reduce(largest, maxOp<scalar>());
+        ++stats.reductions;
+        range_ = 2*largest + system.config().skin;
+
+        // Neighbours: processors whose box is within range of this one's
+        // (owned particles are in this box at a rebuild)
+        DynamicList<label> near;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (p != me_ && boxDistance(me_, p) < range_) near.append(p);
+        }
+        forAll(sendGhosts_, p) sendGhosts_[p].clear();
+        for (std::size_t i = 0; i < system.size(); ++i)
+        {
+            for (const label p : near)
+            {
+                if (distanceToBox(x[i], p) < range_) sendGhosts_[p].append(label(i));
+            }
+        }
+
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (const label p : near)
+        {
+            if (sendGhosts_[p].empty()) continue;
+            UOPstream os(p, buffers);
+            os << label(sendGhosts_[p].size());
+            for (const label i : sendGhosts_[p])
+            {
+                const dem::ParticleRecord<Dim> r(system.particleRecord(i));
+                os << label(r.id) << r.radius << r.apparentRadius << r.inverseMass << r.inverseInertia;
+                putVec<Dim>(os, r.position);
+                putVec<Dim>(os, r.velocity);
+                putSpin(os, r.angularVelocity);
+            }
+        }
+        labelList recvSizes;
+        buffers.finishedSends(recvSizes);
+        recvGhosts_ = 0;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (p == me_ || !recvSizes[p]) continue;
+            stats.migrateBytes += recvSizes[p];
+            ++stats.migrateMessages;
+            UIPstream is(p, buffers);
+            label n;
+            is >> n;
+            recvGhosts_[p] = n;
+            for (label k = 0; k < n; ++k)
+            {
+                dem::GhostParticle<Dim> g;
+                label id;
+                is >> id >> g.radius >> g.apparentRadius >> g.inverseMass >> g.inverseInertia;
+                g.id = id;
+                getVec<Dim>(is, g.state.position);
+                getVec<Dim>(is, g.state.velocity);
+                getSpin(is, g.state.angularVelocity);
+                ghosts.push_back(g);
+            }
+        }
+    }
+
+    void updateGhosts
+    (
+        const dem::System<Dim>& system,
+        std::vector<dem::GhostState<Dim>>& ghosts
+    )
+    {
+        ++stats.substeps;
+        const label tag = UPstream::msgType();
+        const label start = UPstream::nRequests();
+        List<scalarList> recvBuf(nProcs_), sendBuf(nProcs_);
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (!recvGhosts_[p]) continue;
+            recvBuf[p].setSize(recvGhosts_[p]*stateSize);
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<char*>(recvBuf[p].data()), recvBuf[p].byteSize(), tag
+            );
+        }
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (sendGhosts_[p].empty()) continue;
+            scalarList& b = sendBuf[p];
+            b.setSize(sendGhosts_[p].size()*stateSize);
+            double* out = b.data();
+            for (const label i : sendGhosts_[p])
+            {
+                for (int k = 0; k < Dim; ++k) *out++ = system.positions()[i][k];
+                for (int k = 0; k < Dim; ++k) *out++ = system.velocities()[i][k];
+                packSpin(out, system.angularVelocities()[i]);
+            }
+            UOPstream::write
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<const char*>(b.cdata()), b.byteSize(), tag
+            );
+            stats.ghostBytes += b.byteSize();
+            ++stats.ghostMessages;
+        }
+        UPstream::waitRequests(start);
+        std::size_t g = 0;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            const double* in = recvBuf[p].cdata();
+            for (label k = 0; k < recvGhosts_[p]; ++k, ++g)
+            {
+                for (int d = 0; d < Dim; ++d) ghosts[g].position[d] = *in++;
+                for (int d = 0; d < Dim; ++d) ghosts[g].velocity[d] = *in++;
+                unpackSpin(in, ghosts[g].angularVelocity);
+            }
+        }
+    }
+
+    //- Reverse of the ghost update: a value per ghost back to its owner,
+    //  summed into ownedSum (by owned index)
+    void sumToOwners(const scalarList& ghostValue, scalarList& ownedSum)
+    {
+        const label tag = UPstream::msgType();
+        const label start = UPstream::nRequests();
+        List<scalarList> recvBuf(nProcs_), sendBuf(nProcs_);
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (sendGhosts_[p].empty()) continue;
+            recvBuf[p].setSize(sendGhosts_[p].size());
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<char*>(recvBuf[p].data()), recvBuf[p].byteSize(), tag
+            );
+        }
+        label g = 0;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (!recvGhosts_[p]) continue;
+            sendBuf[p] = SubList<scalar>(ghostValue, recvGhosts_[p], g);
+            g += recvGhosts_[p];
+            UOPstream::write
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<const char*>(sendBuf[p].cdata()), sendBuf[p].byteSize(), tag
+            );
+        }
+        UPstream::waitRequests(start);
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            forAll(recvBuf[p], k) ownedSum[sendGhosts_[p][k]] += recvBuf[p][k];
+        }
+    }
+};
+
+
+// * * * * * * * * * * * * * * Private Functions * * * * * * * * * * * * * //
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::distributeAtStart()
+{
+    // Every processor read all particles of the undecomposed file (in the
+    // file's order); each keeps those in its cells, the lowest rank if a
+    // centre is found by two
+    const label n = label(system_->size());
+    const label me = Pstream::myProcNo();
+    labelList owner(n, labelMax);
+    std::vector<std::size_t> others;
+    for (label i = 0; i < n; ++i)
+    {
+        const point x = toFoamPoint(system_->positions()[i]);
+        const label c = search_.findCell(x, -1, true);
+        if (c >= 0)
+        {
+            owner[i] = me;
+            cellOfId_[system_->ids()[i]] = c;
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+    label nOutside = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (owner[i] == labelMax)
+        {
+            if (nOutside++ < 5)
+            {
+                SeriousErrorInFunction
+                    << "particle id " << system_->ids()[i] << " at "
+                    << toFoamPoint(system_->positions()[i]) << " is outside the mesh" << endl;
+            }
+        }
+        if (owner[i] != me)
+        {
+            others.push_back(std::size_t(i));
+            cellOfId_[system_->ids()[i]] = -1;
+        }
+    }
+    if (nOutside)
+    {
+        FatalErrorInFunction
+            << nOutside << " of " << n << " particles of " << mesh_.time().timeName()
+            << "/particles are outside the mesh (no processor's cells hold them)"
+            << exit(FatalError);
+    }
+    system_->handOverParticles(others);
+    globalCount_ = n;
+    const label kept = returnReduce(label(system_->size()), sumOp<label>());
+    if (kept != n)
+    {
+        FatalErrorInFunction
+            << "distributing the " << n << " particles of " << mesh_.time().timeName()
+            << "/particles over " << Pstream::nProcs() << " processors kept " << kept
+            << exit(FatalError);
+    }
+    // Only the master carries the counters of the file (sums are global)
+    if (!Pstream::master())
+    {
+        nLeft_ = 0;
+        nRecycled_ = 0;
+    }
+
+    exchange_.reset(new exchange(*this));
+    system_->setDomainExchange(exchange_.get());
+    system_->importContactHistory(startHistory_);
+    startHistory_.clear();
+    system_->redistribute();
+    Info<< "DEM parallel: " << n << " particles over " << Pstream::nProcs()
+        << " processors (" << returnReduce(label(system_->size()), minOp<label>()) << " to "
+        << returnReduce(label(system_->size()), maxOp<label>()) << " per processor), ghost range "
+        << exchange_->range() << " m, "
+        << returnReduce(label(system_->ghostCount()), sumOp<label>()) << " ghosts" << endl;
+}
+
+
+template<int Dim>
+Foam::label Foam::slurry::demCloudImpl<Dim>::physicalPatchNear(const point& x) const
+{
+    // Nearest face centre over the non-processor patches (few particles
+    // leave the mesh per step: a plain scan)
+    scalar best = GREAT;
+    label bestPatch = -1;
+    forAll(mesh_.boundaryMesh(), patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        if (isA<processorPolyPatch>(pp)) continue;
+        forAll(pp, facei)
+        {
+            const scalar d = magSqr(pp.faceCentres()[facei] - x);
+            if (d < best)
+            {
+                best = d;
+                bestPatch = patchi;
+            }
+        }
+    }
+    // (the particle left through this processor's part of the boundary:
+    // it was in one of its cells at the last step)
+    return bestPatch;
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::gatherWaiting
+(
+    const DynamicList<waitingParticle>& newlyWaiting
+)
+{
+    // Field by field, in rank order: the same list on every processor
+    List<labelList> ids(Pstream::nProcs());
+    List<pointField> xs(Pstream::nProcs());
+    List<vectorField> vs(Pstream::nProcs());
+    List<scalarField> rs(Pstream::nProcs());
+    const label me = Pstream::myProcNo();
+    ids[me].setSize(newlyWaiting.size());
+    xs[me].setSize(newlyWaiting.size());
+    vs[me].setSize(newlyWaiting.size());
+    rs[me].setSize(newlyWaiting.size());
+    forAll(newlyWaiting, i)
+    {
+        ids[me][i] = newlyWaiting[i].id;
+        xs[me][i] = newlyWaiting[i].position;
+        vs[me][i] = newlyWaiting[i].velocity;
+        rs[me][i] = newlyWaiting[i].radius;
+    }
+    Pstream::gatherList(ids);
+    Pstream::scatterList(ids);
+    Pstream::gatherList(xs);
+    Pstream::scatterList(xs);
+    Pstream::gatherList(vs);
+    Pstream::scatterList(vs);
+    Pstream::gatherList(rs);
+    Pstream::scatterList(rs);
+    forAll(ids, p)
+    {
+        forAll(ids[p], i) waiting_.append({ids[p][i], xs[p][i], vs[p][i], rs[p][i]});
+    }
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::particleCellsWithGhosts
+(
+    List<point>& centres, scalarList& radii, labelList& cells
+) const
+{
+    particleCells(centres, radii, cells);
+    const label nOwned = centres.size();
+    const label nGhosts = label(system_->ghostCount());
+    centres.setSize(nOwned + nGhosts);
+    radii.setSize(nOwned + nGhosts);
+    cells.setSize(nOwned + nGhosts);
+    for (label g = 0; g < nGhosts; ++g)
+    {
+        const std::size_t k = std::size_t(nOwned + g);
+        centres[nOwned + g] = toFoamPoint(exchange_->nearestImage(system_->positions()[k]));
+        radii[nOwned + g] = system_->radii()[k];
+        cells[nOwned + g] = -1;
+    }
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::gatherParticles(gathered& g, bool withHistory) const
+{
+    // Each processor's owned particles (and the contacts it lists, a
+    // contact with a ghost from the side of the lower id) to the master,
+    // sorted by id there: the file does not depend on the decomposition
+    const label nProcs = Pstream::nProcs(), me = Pstream::myProcNo();
+    const std::size_t n = system_->size();
+    const dem::SystemState<Dim> state(system_->exportState());
+    const std::vector<int> contacts(system_->contactsPerParticle());
+    List<labelList> id(nProcs), cont(nProcs);
+    List<pointField> pos(nProcs);
+    List<vectorField> vel(nProcs), om(nProcs), frc(nProcs), trq(nProcs);
+    List<scalarField> rad(nProcs);
+    id[me].setSize(n); cont[me].setSize(n); pos[me].setSize(n); vel[me].setSize(n);
+    om[me].setSize(n); frc[me].setSize(n); trq[me].setSize(n); rad[me].setSize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        id[me][i] = label(system_->ids()[i]);
+        pos[me][i] = toFoamPoint(system_->positions()[i]);
+        vel[me][i] = toFoam(system_->velocities()[i]);
+        om[me][i] = spinToFoam(system_->angularVelocities()[i]);
+        rad[me][i] = system_->radii()[i];
+        frc[me][i] = toFoam(state.force[i]);
+        trq[me][i] = spinToFoam(state.torque[i]);
+        cont[me][i] = contacts[i];
+    }
+    Pstream::gatherList(id); Pstream::gatherList(pos); Pstream::gatherList(vel);
+    Pstream::gatherList(om); Pstream::gatherList(rad); Pstream::gatherList(frc);
+    Pstream::gatherList(trq); Pstream::gatherList(cont);
+
+    List<labelList> hp(nProcs), hq(nProcs);
+    List<boolList> hw(nProcs);
+    List<vectorField> hs(nProcs);
+    if (withHistory)
+    {
+        labelList ownedIds(id[me]);
+        Foam::sort(ownedIds);
+        DynamicList<label> p, q;
+        DynamicList<bool> w;
+        DynamicList<vector> s;
+        for (const dem::ContactHistoryRecord& h : state.contacts)
+        {
+            const bool partnerOwned = h.isWall
+                || std::binary_search(ownedIds.begin(), ownedIds.end(), label(h.partner));
+            if (!partnerOwned && h.partner < h.particle) continue;
+            p.append(label(h.particle));
+            q.append(label(h.partner));
+            w.append(h.isWall);
+            s.append(vector(h.stretch[0], h.stretch[1], h.stretch[2]));
+        }
+        hp[me] = p; hq[me] = q; hw[me] = w; hs[me] = s;
+        Pstream::gatherList(hp); Pstream::gatherList(hq);
+        Pstream::gatherList(hw); Pstream::gatherList(hs);
+    }
+    if (!Pstream::master()) return;
+
+    const labelList allIds(ListListOps::combine<labelList>(id, accessOp<labelList>()));
+    const labelList order(sortedOrder(allIds));
+    auto byId = [&order](auto& field, const auto& parts)
+    {
+        using F = std::decay_t<decltype(field)>;
+        const F all(ListListOps::combine<F>(parts, accessOp<F>()));
+        field.setSize(all.size());
+        forAll(order, k) field[k] = all[order[k]];
+    };
+    byId(g.position, pos);
+    byId(g.velocity, vel);
+    byId(g.omega, om);
+    byId(g.radius, rad);
+    byId(g.force, frc);
+    byId(g.torque, trq);
+    byId(g.contacts, cont);
+    byId(g.id, id);
+    if (withHistory)
+    {
+        g.hp = ListListOps::combine<labelList>(hp, accessOp<labelList>());
+        g.hq = ListListOps::combine<labelList>(hq, accessOp<labelList>());
+        g.hw = ListListOps::combine<boolList>(hw, accessOp<boolList>());
+        g.hs = ListListOps::combine<vectorField>(hs, accessOp<vectorField>());
+    }
+}
