@@ -104,3 +104,15 @@ foreach(row lubricationGapToZero cellsSmallerThanGrains largeFluidStep
         veryHighPressure)
     slurry_case_test(stability_${row} stability/run ${row})
 endforeach()
+
+# Parallel runs (mpirun -np 2, decomposePar simple along x) against serial:
+# counts exact, positions to 1e-9 m over 30-40 fluid steps (round-off
+# measured 3e-13 to 4e-12 m; a single wrong contact substep moves a grain
+# ~5e-8 m), porosity to 1e-12 of its largest value, contact forces across
+# the processor boundary to 1e-12 (relative), restart in parallel and of the
+# parallel output serially
+slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f 1e-12)
+slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divided -f 1e-12)
+slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
+slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
+slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)

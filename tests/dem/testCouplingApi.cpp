@@ -195,6 +195,43 @@ TYPED_TEST(CouplingApi, collisionAcrossPeriodicSeamConservesMomentum)
     EXPECT_NEAR(system.kineticEnergy()/before, 0.25, 5e-3);
 }
 
+TYPED_TEST(CouplingApi, wallForceStaysNormalAcrossPeriodicSeam)
+{
+    // A frictionless particle pressed on a floor that spans the periodic
+    // box, sliding across the seam within one advance (no list rebuild:
+    // large skin): the floor pushes straight up, also while the particle
+    // is past the seam and not yet wrapped. The wall piece is a segment
+    // (2D) or two triangles (3D), whose ends are at the seam.
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config = periodicAlongX<Dim>();
+    config.contact.tangentialModel = TangentialModel::frictionless;
+    config.contact.lubrication = true;
+    config.fluidViscosity = 1e-3;
+    config.rotation = false;
+    config.gravity = -9.81*unit<Dim>(1);
+    config.skin = 5.0*a;
+    const double L = 20.0*a;
+    if constexpr (Dim == 2)
+    {
+        config.walls.push_back(Wall<2>::segment(Vec2(0.0, 0.0), Vec2(L, 0.0)));
+    }
+    else
+    {
+        config.walls.push_back(Wall<3>::triangle(Vec3(0, 0, 0), Vec3(L, 0, 0), Vec3(L, 0, L)));
+        config.walls.push_back(Wall<3>::triangle(Vec3(0, 0, 0), Vec3(L, 0, L), Vec3(0, 0, L)));
+    }
+    System<Dim> system(config);
+    Vec<Dim> x = 0.999*a*unit<Dim>(1) + (L - 0.5*a)*unit<Dim>(0);
+    if (Dim == 3) x[2] = 0.5*L;
+    system.addParticle(1, x, 0.5*unit<Dim>(0), a, 1.05*a, density);
+    const double dt = 0.2*system.criticalTimeStep().criticalStep;
+    // 2 radii of travel at 0.5 m/s: across the seam
+    const int steps = int(2.0*a/0.5/dt);
+    system.advance(steps*dt, steps);
+    EXPECT_LT(system.positions()[0][0], L - 0.5*a) << "wrapped after crossing";
+    EXPECT_NEAR(system.velocities()[0][0], 0.5, 1e-12);
+}
+
 TYPED_TEST(CouplingApi, contactDiagnosticsCountOverlaps)
 {
     constexpr int Dim = TypeParam::value;

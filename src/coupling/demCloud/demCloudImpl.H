@@ -189,7 +189,6 @@ class demCloudImpl
         //  that holds the inlet position
         void gatherWaiting(const DynamicList<waitingParticle>& newlyWaiting);
         //- Parallel: the owned particles and ghosts for the porosity map
-        //  (ghost centres at their image nearest to this sub-domain)
         void particleCellsWithGhosts
         (
             List<point>& centres, scalarList& radii, labelList& cells

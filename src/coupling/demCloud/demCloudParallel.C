@@ -165,19 +165,6 @@ public:
         return std::sqrt(d2);
     }
 
-    //- Nearest image of x to this processor's box (mesh searches)
-    DemVec nearestImage(const DemVec& x) const
-    {
-        DemVec y = x;
-        for (int k = 0; k < Dim; ++k)
-        {
-            if (period_[k] == 0) continue;
-            const scalar mid = 0.5*(lower_[me_][k] + upper_[me_][k]);
-            y[k] -= period_[k]*std::round((y[k] - mid)/period_[k]);
-        }
-        return y;
-    }
-
     bool any(bool local)
     {
         ++stats.reductions;
@@ -752,7 +739,10 @@ void Foam::slurry::demCloudImpl<Dim>::particleCellsWithGhosts
     for (label g = 0; g < nGhosts; ++g)
     {
         const std::size_t k = std::size_t(nOwned + g);
-        centres[nOwned + g] = toFoamPoint(exchange_->nearestImage(system_->positions()[k]));
+        // As the owner has it (inside the periodic box): a sphere across a
+        // periodic seam maps as in a serial run (the part beyond the seam
+        // stays in the owner's centre cell)
+        centres[nOwned + g] = toFoamPoint(system_->positions()[k]);
         radii[nOwned + g] = system_->radii()[k];
         cells[nOwned + g] = -1;
     }

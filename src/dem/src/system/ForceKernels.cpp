@@ -104,6 +104,9 @@ private:
         Particles<Dim>& p = context.particles;
         NeighbourList<Dim>& list = context.neighbours;
         const std::size_t pairs = list.wallParticle.size();
+        // Between list builds particles drift past a periodic seam
+        // unwrapped: walls (not imaged across seams) see them wrapped
+        const bool periodic = context.box.anyPeriodic();
         // Contact points already used by this particle: a particle touching
         // the shared vertex or edge of two wall pieces feels one contact.
         constexpr int remembered = 8;
@@ -114,7 +117,8 @@ private:
         {
             const Index i = list.wallParticle[k];
             if (i != previousParticle) { used = 0; previousParticle = i; }
-            const Vec<Dim>& xi = p.position[i];
+            Vec<Dim> xi = p.position[i];
+            if (periodic) context.box.wrap(xi);
             const double ai = p.radius[i];
             const double reach = lubricated ? p.apparentRadius[i] : ai;
             const Vec<Dim> q = closestPoint(context.walls[list.wallIndex[k]], xi);

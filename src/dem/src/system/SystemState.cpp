@@ -71,8 +71,10 @@ std::vector<int> System<Dim>::contactsPerParticle() const
     for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
     {
         const Index i = neighbours_.wallParticle[k];
-        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], p.position[i]);
-        if ((p.position[i] - q).squaredNorm() < p.radius[i]*p.radius[i]) ++count[i];
+        Vector x = p.position[i];
+        box_.wrap(x); // as the wall force sees it
+        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], x);
+        if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++count[i];
     }
     return count;
 }
@@ -97,8 +99,10 @@ ContactCounts System<Dim>::contactCounts() const
     for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
     {
         const Index i = neighbours_.wallParticle[k];
-        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], p.position[i]);
-        if ((p.position[i] - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
+        Vector x = p.position[i];
+        box_.wrap(x);
+        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], x);
+        if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
     }
     return counts;
 }
