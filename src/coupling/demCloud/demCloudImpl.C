@@ -527,8 +527,18 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << "DEM substep " << e.requestedStep() << " s (deltaT " << dt << " / nSubsteps "
             << nSubsteps_ << ") exceeds the critical step " << e.criticalStep() << " s of the "
             << e.mechanism().c_str() << "." << nl << "    Raise nSubsteps in constant/couplingProperties to at least "
-            << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict."
-            << exit(FatalError);
+            << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict";
+        if (e.mechanism().find("lubrication") != std::string::npos)
+        {
+            // The squeeze-film step grows in proportion to h_min
+            const scalar rr = system_->config().contact.roughnessRatio;
+            FatalError
+                << ";" << nl << "    or raise roughnessRatio (now " << rr << ", h_min as a fraction"
+                << " of the radius; contact subdictionary of constant/demProperties, valid (0, 1])"
+                << " to at least " << rr*e.requestedStep()/e.criticalStep()
+                << ", or switch lubrication off there";
+        }
+        FatalError << "." << exit(FatalError);
     }
     checkParticleStates("after the DEM substeps");
     try
