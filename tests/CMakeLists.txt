@@ -44,6 +44,19 @@ slurry_case_test(seed_impossible_cv07            seedParticles/impossible -c 0.7
 slurry_case_test(seed_jammed_cv034               seedParticles/impossible -c 0.34 -m "insertion jammed")
 slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)
 
+# Porosity split of one grain over cells (tests/porositySplit): divided is
+# exact against an integration (5e-6 of the grain volume), conservative
+# (1e-12) and continuous (no cell changes faster than 2 pi r^2 per unit
+# displacement) through a corner, along a wall and across a cyclic seam;
+# centreCell jumps by the whole grain and must fail the same check
+add_test(NAME porositySplit_divided_exact_continuous
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m divided)
+add_test(NAME porositySplit_centreCell_jumps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m centreCell)
+set_tests_properties(porositySplit_divided_exact_continuous PROPERTIES LABELS case TIMEOUT 120)
+set_tests_properties(porositySplit_centreCell_jumps PROPERTIES LABELS case TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "path through a corner \\(centreCell[^\n]*largest change of a cell [0-9][0-9][0-9]")
+
 # Fixed bed (frozen grains, porosity 0.43, doubly periodic): dp/L vs Ergun;
 # solid volume conserved by every porosity model, grains straddling cells
 # and periodic boundaries

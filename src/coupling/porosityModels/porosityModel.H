@@ -13,13 +13,15 @@ Description
 
     Models:
       - centreCell: all of a particle's volume in the cell of its centre;
-      - divided: the volume split over sample points filling the sphere
-        (a 5x5x5 lattice, the points inside it), each in its own cell, so
-        particles straddling cells are shared between them;
-      - diffusion: centreCell smoothed by a conservative diffusion over a
-        length of `bandwidth` particle diameters (diffusionCoeffs), for
-        cells as small as or smaller than particles.
-
+      - divided: each sphere split exactly over the cells it overlaps
+        (caps beyond crossed faces, wedges beyond two; sphereCellSplit),
+        a smooth function of the particle position, so the porosity and
+        d(porosity)/dt change continuously as grains cross faces. Where
+        cells are thinner than the radius (or not hexahedra) the sphere
+        is split over sample points instead, with a warning;
+      - diffusion: the divided split smoothed by a conservative diffusion
+        over a length of `bandwidth` particle diameters (diffusionCoeffs),
+        for cells as small as or smaller than particles.
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurryPorosityModel_H

@@ -8,6 +8,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "porosityModel.H"
+#include "sphereCellSplit.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "fvcLaplacian.H"
@@ -56,33 +57,94 @@ public:
 };
 
 
+//- Sample points filling the unit sphere (a 5x5x5 lattice, equal weights)
+static List<vector> sphereSamples()
+{
+    const label n = 5;
+    DynamicList<vector> pts;
+    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
+    for (label k = 0; k < n; ++k)
+    {
+        const vector x
+        (
+            (2*i + 1 - n)/scalar(n), (2*j + 1 - n)/scalar(n),
+            (2*k + 1 - n)/scalar(n)
+        );
+        if (magSqr(x) <= 1) pts.append(x);
+    }
+    return List<vector>(std::move(pts));
+}
+
+
+//- Each sphere split exactly over the cells it overlaps (sphereCellSplit),
+//  by sample points where the exact split does not apply
+class dividedVolume
+{
+    const fvMesh& mesh_;
+    sphereCellSplit exact_;
+    List<vector> samples_;
+    mutable bool warned_;
+
+public:
+
+    explicit dividedVolume(const fvMesh& mesh)
+    :
+        mesh_(mesh), exact_(mesh), samples_(sphereSamples()), warned_(false)
+    {}
+
+    void operator()
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume
+    ) const
+    {
+        volume = 0;
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            if (exact_.split(centres[i], radii[i], cells[i], volume)) continue;
+            ++nSampled;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, cells[i], false);
+                // Points beyond walls or patches stay with the centre cell
+                volume[c >= 0 ? c : cells[i]] += w;
+            }
+        }
+        if (nSampled && !warned_)
+        {
+            warned_ = true;
+            WarningInFunction
+                << nSampled << " of " << radii.size() << " particles are split"
+                << " over cells by sample points, not exactly: their cells are"
+                << " thinner than the particle radius, or the mesh is not of"
+                << " hexahedra here. Their porosity changes in steps of one"
+                << " sample (1/" << samples_.size() << " of a particle) as they"
+                << " move; use cells wider than a particle, or porosityModel"
+                << " diffusion. (Reported once.)" << endl;
+        }
+    }
+};
+
+
 class divided : public porosityModel
 {
-    //- Sample points of the unit sphere (equal volume weights)
-    List<vector> offsets_;
+    dividedVolume split_;
 
 public:
     TypeName("divided");
 
     divided(const dictionary&, const fvMesh& mesh)
     :
-        porosityModel(mesh)
-    {
-        const label n = 5;
-        DynamicList<vector> pts;
-        for (label i = 0; i < n; ++i)
-        for (label j = 0; j < n; ++j)
-        for (label k = 0; k < n; ++k)
-        {
-            const vector x
-            (
-                (2*i + 1 - n)/scalar(n), (2*j + 1 - n)/scalar(n),
-                (2*k + 1 - n)/scalar(n)
-            );
-            if (magSqr(x) <= 1) pts.append(x);
-        }
-        offsets_.transfer(pts);
-    }
+        porosityModel(mesh), split_(mesh)
+    {}
 
     void solidVolume
     (
@@ -91,45 +153,13 @@ public:
         scalarField& volume
     ) const
     {
-        volume = 0;
-        // In 2D the points are projected into the plane (the mesh is one
-        // cell thick): the sphere's volume is still split exactly
-        const bool twoD = mesh_.nSolutionD() == 2;
-        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
-        const vectorField& Sf = mesh_.faceAreas();
-        const vectorField& Cf = mesh_.faceCentres();
-        const labelList& own = mesh_.faceOwner();
-        forAll(radii, i)
-        {
-            // A sphere inside its cell (the common case) needs no sampling;
-            // the empty direction's faces are no boundary to a 2D particle
-            bool inside = true;
-            for (const label f : mesh_.cells()[cells[i]])
-            {
-                const vector n = (own[f] == cells[i] ? 1 : -1)*Sf[f]/mag(Sf[f]);
-                if (twoD && mag(n[emptyDir]) > 0.5) continue;
-                inside = inside && ((Cf[f] - centres[i]) & n) >= radii[i];
-            }
-            if (inside)
-            {
-                volume[cells[i]] += sphereVolume(radii[i]);
-                continue;
-            }
-            const scalar w = sphereVolume(radii[i])/offsets_.size();
-            for (const vector& o : offsets_)
-            {
-                point x = centres[i] + radii[i]*o;
-                if (twoD) x[emptyDir] = centres[i][emptyDir];
-                label c = search.findCell(x, cells[i], false);
-                // Points beyond walls or patches stay with the centre cell
-                volume[c >= 0 ? c : cells[i]] += w;
-            }
-        }
+        split_(centres, radii, cells, search, volume);
     }
 };
 
 
-class diffusion : public porosityModel
+//- The divided split (smooth in time as grains move), diffused
+class diffusion : public divided
 {
     scalar bandwidth_;
 
@@ -165,7 +195,7 @@ public:
 
     diffusion(const dictionary& dict, const fvMesh& mesh)
     :
-        porosityModel(mesh),
+        divided(dict, mesh),
         bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2)),
         dtStable_(stableStep())
     {
@@ -179,12 +209,12 @@ public:
 
     void solidVolume
     (
-        const UList<point>&, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch&,
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
         scalarField& volume
     ) const
     {
-        centreCellVolume(radii, cells, volume);
+        divided::solidVolume(centres, radii, cells, search, volume);
         if (radii.empty()) return;
 
         // Diffuse the solid fraction for a time T with D = 1, so that the

@@ -1,0 +1,299 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "sphereCellSplit.H"
+#include "cyclicPolyPatch.H"
+#include "mathematicalConstants.H"
+
+#include <array>
+#include <cmath>
+
+namespace
+{
+
+using Foam::scalar;
+constexpr int nGauss = 16;
+
+//- Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n)
+struct GaussRule
+{
+    std::array<scalar, nGauss> x, w;
+
+    GaussRule()
+    {
+        const scalar pi = Foam::constant::mathematical::pi;
+        for (int i = 0; i < nGauss; ++i)
+        {
+            scalar z = std::cos(pi*(i + 0.75)/(nGauss + 0.5));
+            scalar dp = 0;
+            for (int it = 0; it < 100; ++it)
+            {
+                scalar p0 = 1, p1 = z;
+                for (int k = 2; k <= nGauss; ++k)
+                {
+                    const scalar pk = ((2*k - 1)*z*p1 - (k - 1)*p0)/k;
+                    p0 = p1;
+                    p1 = pk;
+                }
+                dp = nGauss*(z*p1 - p0)/(z*z - 1);
+                const scalar dz = p1/dp;
+                z -= dz;
+                if (std::abs(dz) < 1e-16) break;
+            }
+            x[i] = 0.5*(1 - z);
+            w[i] = 1/((1 - z*z)*dp*dp);   // 2/((1-z^2) P'^2), halved for [0, 1]
+        }
+    }
+};
+
+const GaussRule& gauss()
+{
+    static const GaussRule rule;
+    return rule;
+}
+
+//- Area of the part t > T of a disc of radius rho
+scalar segmentArea(scalar rho, scalar T)
+{
+    if (rho <= 0 || T >= rho) return 0;
+    if (T <= -rho) return Foam::constant::mathematical::pi*rho*rho;
+    return rho*rho*std::acos(T/rho) - T*std::sqrt(rho*rho - T*T);
+}
+
+} // End anonymous namespace
+
+
+Foam::scalar Foam::slurry::sphereCellSplit::capVolume(scalar r, scalar d)
+{
+    const scalar h = r - min(max(d, scalar(0)), r);
+    return constant::mathematical::pi*h*h*(3*r - h)/3;
+}
+
+
+Foam::scalar Foam::slurry::sphereCellSplit::wedgeVolume
+(
+    scalar r, const vector& n1, scalar a, const vector& n2, scalar b
+)
+{
+    // Slices s = n1.y in (a, r) are discs of radius sqrt(r^2 - s^2); in
+    // each, n2.y > b is the half-plane t > (b - s cos)/sin along the part
+    // of n2 normal to n1
+    const scalar c = n1 & n2;
+    const scalar s2 = mag(n2 - c*n1);
+    if (a >= r) return 0;
+    const GaussRule& g = gauss();
+    scalar sum = 0;
+    if (mag(c) < 1e-12 && b >= 0)
+    {
+        // Perpendicular planes: the slices end where sqrt(r^2 - s^2) = b;
+        // s = sMax - L u^2 removes the (sMax - s)^(3/2) end behaviour
+        const scalar sMax = std::sqrt(max(r*r - b*b, scalar(0)));
+        if (a >= sMax) return 0;
+        const scalar L = sMax - a;
+        for (int i = 0; i < nGauss; ++i)
+        {
+            const scalar u = g.x[i];
+            const scalar s = sMax - L*u*u;
+            sum += g.w[i]*2*L*u*segmentArea(std::sqrt(max(r*r - s*s, scalar(0))), b);
+        }
+        return sum;
+    }
+    // General angle: composite rule over (a, r), the integrand continuous
+    const int panels = 8;
+    const scalar h = (r - a)/panels;
+    for (int p = 0; p < panels; ++p)
+    {
+        for (int i = 0; i < nGauss; ++i)
+        {
+            const scalar s = a + h*(p + g.x[i]);
+            sum += g.w[i]*h*segmentArea
+            (
+                std::sqrt(max(r*r - s*s, scalar(0))), (b - s*c)/s2
+            );
+        }
+    }
+    return sum;
+}
+
+
+Foam::slurry::sphereCellSplit::sphereCellSplit(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    emptyDir_(mesh.nSolutionD() == 2 ? label(findMin(mesh.geometricD())) : -1),
+    thickness_(mesh.nCells(), GREAT)
+{
+    const vectorField& C = mesh_.cellCentres();
+    const vectorField& Cf = mesh_.faceCentres();
+    forAll(thickness_, celli)
+    {
+        for (const label f : mesh_.cells()[celli])
+        {
+            const vector n(outwardNormal(f, celli));
+            if (emptyDir_ >= 0 && mag(n[emptyDir_]) > 0.5) continue;
+            thickness_[celli] = min(thickness_[celli], 2*mag((Cf[f] - C[celli]) & n));
+        }
+    }
+}
+
+
+Foam::vector Foam::slurry::sphereCellSplit::outwardNormal
+(
+    label facei, label celli
+) const
+{
+    const vector& S = mesh_.faceAreas()[facei];
+    return (mesh_.faceOwner()[facei] == celli ? 1 : -1)*S/mag(S);
+}
+
+
+Foam::label Foam::slurry::sphereCellSplit::across(label facei, label celli) const
+{
+    if (mesh_.isInternalFace(facei))
+    {
+        const label own = mesh_.faceOwner()[facei];
+        return own == celli ? mesh_.faceNeighbour()[facei] : own;
+    }
+    const polyPatch& pp = mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(facei)];
+    if (isA<cyclicPolyPatch>(pp))
+    {
+        const cyclicPolyPatch& cpp = refCast<const cyclicPolyPatch>(pp);
+        return cpp.neighbPatch().faceCells()[facei - pp.start()];
+    }
+    return -1;
+}
+
+
+Foam::label Foam::slurry::sphereCellSplit::acrossCoplanar
+(
+    label n, label g, label c, bool& found
+) const
+{
+    const vector ng(outwardNormal(g, c));
+    const point& xg = mesh_.faceCentres()[g];
+    const scalar tol = 1e-6*min(thickness_[n], thickness_[c]);
+    for (const label h : mesh_.cells()[n])
+    {
+        const vector nh(outwardNormal(h, n));
+        if ((nh & ng) < 1 - 1e-6) continue;
+        if (mag((mesh_.faceCentres()[h] - xg) & ng) > tol) continue;
+        found = true;
+        return across(h, n);
+    }
+    found = false;
+    return -1;
+}
+
+
+bool Foam::slurry::sphereCellSplit::split
+(
+    const point& x, scalar r, label c, scalarField& volume
+) const
+{
+    struct crossed { label face; vector n; scalar d; label dest; };
+    FixedList<crossed, 6> cut;
+    label nCut = 0;
+    const vectorField& Cf = mesh_.faceCentres();
+    for (const label f : mesh_.cells()[c])
+    {
+        const vector n(outwardNormal(f, c));
+        if (emptyDir_ >= 0 && mag(n[emptyDir_]) > 0.5) continue;
+        const scalar d = (Cf[f] - x) & n;
+        if (d >= r) continue;
+        // Centre beyond a face of its own cell (non-convex cell) or more
+        // crossed faces than a hexahedron has: not this method's mesh
+        if (d < -1e-9*r || nCut == cut.size()) return false;
+        const label dest = across(f, c);
+        // The cap must lie in the cell across the face
+        if (dest >= 0 && thickness_[dest] < r - d) return false;
+        cut[nCut++] = crossed{f, n, max(d, scalar(0)), dest};
+    }
+
+    const scalar V = 4.0/3.0*constant::mathematical::pi*r*r*r;
+    if (nCut == 0)
+    {
+        volume[c] += V;
+        return true;
+    }
+
+    // Parts beyond two faces; none may be beyond three
+    FixedList<FixedList<scalar, 6>, 6> wedge;
+    for (label i = 0; i < nCut; ++i)
+    {
+        for (label j = i + 1; j < nCut; ++j)
+        {
+            const scalar cosij = cut[i].n & cut[j].n;
+            if (cosij > 1 - 1e-6) return false;     // one plane, two faces
+            wedge[i][j] = cosij < -1 + 1e-6
+              ? 0                                    // opposite faces
+              : wedgeVolume(r, cut[i].n, cut[i].d, cut[j].n, cut[j].d);
+        }
+    }
+    for (label i = 0; i < nCut; ++i)
+    for (label j = i + 1; j < nCut; ++j)
+    for (label k = j + 1; k < nCut; ++k)
+    {
+        if
+        (
+            wedge[i][j] > 0 && wedge[i][k] > 0 && wedge[j][k] > 0
+         && sqr(cut[i].d) + sqr(cut[j].d) + sqr(cut[k].d) < r*r
+        )
+        {
+            return false;
+        }
+    }
+
+    // Where each part goes; beyond a wall or open boundary it stays in the
+    // domain, with the cell on this side of the other face at an edge
+    FixedList<label, 6> dest;
+    for (label i = 0; i < nCut; ++i) dest[i] = cut[i].dest >= 0 ? cut[i].dest : c;
+    FixedList<FixedList<label, 6>, 6> diagonal;
+    for (label i = 0; i < nCut; ++i)
+    {
+        for (label j = i + 1; j < nCut; ++j)
+        {
+            if (wedge[i][j] <= 0) continue;
+            if (cut[i].dest >= 0 && cut[j].dest >= 0)
+            {
+                bool foundI = false, foundJ = false;
+                const label di = acrossCoplanar(cut[i].dest, cut[j].face, c, foundI);
+                const label dj = acrossCoplanar(cut[j].dest, cut[i].face, c, foundJ);
+                if (!foundI || !foundJ) return false;
+                // A wall beyond the neighbour keeps the part in it
+                const label ci = di >= 0 ? di : cut[i].dest;
+                const label cj = dj >= 0 ? dj : cut[j].dest;
+                if (di >= 0 && dj >= 0 && di != dj) return false;
+                diagonal[i][j] = di >= 0 ? di : (dj >= 0 ? dj : min(ci, cj));
+            }
+            else
+            {
+                diagonal[i][j] = cut[i].dest >= 0 ? cut[i].dest : dest[j];
+            }
+        }
+    }
+
+    scalar inside = V;
+    for (label i = 0; i < nCut; ++i)
+    {
+        const scalar cap = capVolume(r, cut[i].d);
+        inside -= cap;
+        volume[dest[i]] += cap;
+    }
+    for (label i = 0; i < nCut; ++i)
+    {
+        for (label j = i + 1; j < nCut; ++j)
+        {
+            if (wedge[i][j] <= 0) continue;
+            inside += wedge[i][j];
+            volume[dest[i]] -= wedge[i][j];
+            volume[dest[j]] -= wedge[i][j];
+            volume[diagonal[i][j]] += wedge[i][j];
+        }
+    }
+    volume[c] += inside;
+    return true;
+}
+
+
+// ************************************************************************* //
