@@ -117,3 +117,9 @@ foreach(row lubricationGapToZero cellsSmallerThanGrains largeFluidStep
         veryHighPressure)
     slurry_case_test(stability_${row} stability/run ${row})
 endforeach()
+
+# The reference study's driver (tutorials/study/Allrun): two tiny cases in a
+# temporary copy; CSV columns and rows, plots, REPORT.md sections, resume
+# (finished cases kept), a failing case recorded without stopping the other
+slurry_case_test(study_driver_smoke study/run)
+set_tests_properties(study_driver_smoke PROPERTIES LABELS "case;tutorial")

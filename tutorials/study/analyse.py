@@ -15,6 +15,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
@@ -110,11 +111,51 @@ def pct(v):
 
 # ---------------------------------------------------------------- figures
 
-def fig_velocity_vs_cv(rows, out):
+def width_panels(rows, height):
+    """One panel per channel width: (widths, figure, axes)"""
     Ws = widths(rows)
+    n = max(len(Ws), 1)
+    fig, axes = plt.subplots(1, n, figsize=(6.2 * n, height), squeeze=False)
+    return Ws, fig, axes[0]
+
+
+def legend(ax, **kw):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+
+
+def plain_ticks(axis, ticks):
+    """Ticks at the swept values, written plainly, on a log axis"""
+    axis.set_major_locator(matplotlib.ticker.FixedLocator(ticks))
+    axis.set_major_formatter(matplotlib.ticker.FixedFormatter([f"{v:g}" for v in ticks]))
+    axis.set_minor_locator(matplotlib.ticker.NullLocator())
+
+
+def log_axes(ax, xlabel, ylabel, title, logy=True):
+    ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
+    if xlabel.startswith("cv"):
+        plain_ticks(ax.xaxis, CV_GRID)
+        ax.set_xlim(0.085, 0.58)
+    elif xlabel.startswith("pressure"):
+        plain_ticks(ax.xaxis, DP_GRID)
+        ax.set_xlim(70, 7000)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+
+def fig_velocity_vs_cv(rows, out):
     fits = {}
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.8), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.8)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
         dps = values(rs, "dp_Pa")
         for dp, c in zip(dps, colours(len(dps))):
@@ -130,20 +171,21 @@ def fig_velocity_vs_cv(rows, out):
                     xx = np.linspace(min(cv), max(cv), 20)
                     ax.plot(xx, f[0] * xx**f[1], ls, color=c, lw=1)
                 ax.plot(cv, v, mk, color=c, mfc=c if mk == "o" else "none", label=lab)
-        if not rs:
-            no_data(ax)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("cv (slab convention)")
-        ax.set_ylabel("mean velocity [m/s]")
-        ax.set_title(f"W = {W:g} mm: sand (filled) and fluid (open), power-law fits")
         if rs:
-            ax.legend(fontsize=6.5, ncol=2)
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "velocity_vs_cv.png"), dpi=110)
-    plt.close(fig)
+            legend(ax, fontsize=6.5, ncol=2)
+        else:
+            no_data(ax)
+        log_axes(ax, "cv (slab convention)", "mean velocity [m/s]",
+                 f"W = {W:g} mm: sand (filled) and fluid (open), power-law fits")
+    save(fig, out, "velocity_vs_cv.png")
     return fits
+
+
+def by_cv(rs):
+    """(cv, colour, rows sorted by dp) for each cv of rs"""
+    cvs = values(rs, "cv")
+    return [(cv, c, sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"]))
+            for cv, c in zip(cvs, colours(len(cvs)))]
 
 
 def poiseuille_2cell(W_mm, dp):
@@ -153,54 +195,36 @@ def poiseuille_2cell(W_mm, dp):
 
 
 def fig_velocity_vs_dp(rows, out):
-    Ws = widths(rows)
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.8), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.8)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
-        cvs = values(rs, "cv")
-        for cv, c in zip(cvs, colours(len(cvs))):
-            sel = sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"])
+        for cv, c, sel in by_cv(rs):
             dp = [r["dp_Pa"] for r in sel]
             ax.plot(dp, [r["sand_velocity"] for r in sel], "o-", color=c, label=f"cv {cv:g} sand")
             ax.plot(dp, [r["fluid_velocity"] for r in sel], "s--", color=c, mfc="none", label=f"cv {cv:g} fluid")
         if rs:
             xx = np.array([min(values(rs, "dp_Pa")), max(values(rs, "dp_Pa"))])
             ax.plot(xx, poiseuille_2cell(W, xx), "k:", lw=1, label="clear water, 2-cell mesh")
-            ax.legend(fontsize=6.5, ncol=2)
+            legend(ax, fontsize=6.5, ncol=2)
         else:
             no_data(ax)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("pressure difference over 0.5 m [Pa]")
-        ax.set_ylabel("mean velocity [m/s]")
-        ax.set_title(f"W = {W:g} mm: velocities against pressure")
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "velocity_vs_dp.png"), dpi=110)
-    plt.close(fig)
+        log_axes(ax, "pressure difference over 0.5 m [Pa]", "mean velocity [m/s]",
+                 f"W = {W:g} mm: velocities against pressure")
+    save(fig, out, "velocity_vs_dp.png")
 
 
 def fig_ratio_vs_dp(rows, out):
-    Ws = widths(rows)
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.4), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.4)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
-        cvs = values(rs, "cv")
-        for cv, c in zip(cvs, colours(len(cvs))):
-            sel = sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"])
+        for cv, c, sel in by_cv(rs):
             ax.plot([r["dp_Pa"] for r in sel], [r["ratio"] for r in sel], "o-", color=c, label=f"cv {cv:g}")
         if rs:
-            ax.legend(fontsize=7)
+            legend(ax, fontsize=7)
         else:
             no_data(ax)
-        ax.set_xscale("log")
-        ax.set_xlabel("pressure difference over 0.5 m [Pa]")
-        ax.set_ylabel("sand / fluid velocity")
-        ax.set_title(f"W = {W:g} mm")
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "ratio_vs_dp.png"), dpi=110)
-    plt.close(fig)
+        log_axes(ax, "pressure difference over 0.5 m [Pa]", "sand / fluid velocity", f"W = {W:g} mm", logy=False)
+    save(fig, out, "ratio_vs_dp.png")
 
 
 def powerlaw_indices(rows):
@@ -242,14 +266,12 @@ def fig_powerlaw(kn, out):
         ax.set_xlabel("cv")
         ax.grid(True, alpha=0.3)
         if kn:
-            ax.legend(fontsize=7)
+            legend(ax, fontsize=7)
         else:
             no_data(ax, "fewer than 3 flowing pressures per cv")
     axes[0].set_title("tau_w = K' (6V/W)^n': consistency K'")
     axes[1].set_title("flow behaviour index n'")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "powerlaw_K_n.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "powerlaw_K_n.png")
 
 
 def clog_limits(rows):
@@ -308,7 +330,7 @@ def fig_clog(rows, limits, out):
     ax.set_ylim(-0.05, 1.05)
     ax.set_title("clogged fraction of seeds; band: last all-flowing to first all-clogged cv")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    legend(ax, fontsize=7)
     ax = axes[1]
     marks = {"steady": ("o", "tab:green"), "accelerating": ("^", "tab:olive"), "unsettled": ("D", "tab:olive"),
              "slowing": ("v", "tab:orange"), "clogged": ("x", "tab:red")}
@@ -327,17 +349,19 @@ def fig_clog(rows, limits, out):
                     label=lab, ms=7)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain_ticks(ax.xaxis, CV_GRID)
+    plain_ticks(ax.yaxis, DP_GRID)
+    ax.set_xlim(0.085, 0.58)
+    ax.set_ylim(70, 7000)
     ax.set_xlabel("cv")
     ax.set_ylabel("dp [Pa]")
     ax.set_title("seed 1 outcome (upper marks W 4 mm, lower W 2 mm)")
     ax.grid(True, which="both", alpha=0.3)
     if seen:
-        ax.legend(fontsize=7)
+        legend(ax, fontsize=7)
     else:
         no_data(ax, "no cases")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "clog_limit.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "clog_limit.png")
 
 
 def lubrication_pairs(rows):
@@ -374,14 +398,12 @@ def fig_lubrication(pairs, out):
             ax.set_yscale("symlog", linthresh=1e-6)
         ax.grid(True, axis="y", alpha=0.3)
     if pairs:
-        axes[0].legend(fontsize=7)
+        legend(axes[0], fontsize=7)
     else:
         for ax in axes:
             no_data(ax, "no on/off pairs")
     fig.suptitle("lubrication on vs off (C: clogged)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "lubrication.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "lubrication.png")
 
 
 def full_pairs(rows):

@@ -63,7 +63,7 @@ CSV_COLUMNS = [
     "sand_velocity", "fluid_velocity", "ratio", "sand_std", "fluid_std", "drift_sand",
     "cv_measured", "area_fraction", "n_particles", "coordination_pp", "coordination_pw",
     "granular_temperature", "fluctuation_energy_J", "sim_time_s", "avg_from_s",
-    "cpu_s", "wall_s", "load_start", "load_end", "seeding", "error"]
+    "cpu_s", "wall_s", "load_start", "load_end", "seeding", "solver_build", "error"]
 
 
 def fmt_cv(cv):
@@ -367,11 +367,45 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
     return res
 
 
+# ---------------------------------------------------------------- the build
+
+def snapshot_build(work):
+    """Copy slurryDemFoam and libslurryCoupling.so into work/build-<hash>
+    and run every case of this invocation with that copy: a rebuild of the
+    tree during a sweep (the linker rewrites the library in place) would
+    otherwise crash the running solvers or mix versions. Returns (env,
+    short hash); the hash goes into the CSV (column solver_build)."""
+    import hashlib
+    exe = shutil.which("slurryDemFoam")
+    lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libslurryCoupling.so")
+    if not exe or not os.path.isfile(lib):
+        sys.exit("study: slurryDemFoam or libslurryCoupling.so not found: build first (./Allwmake)")
+    h = hashlib.sha1()
+    for f in (exe, lib):
+        with open(f, "rb") as fh:
+            h.update(fh.read())
+    tag = h.hexdigest()[:10]
+    d = os.path.join(work, f"build-{tag}")
+    if not os.path.isdir(d):
+        tmp = d + ".tmp"
+        shutil.rmtree(tmp, ignore_errors=True)
+        os.makedirs(os.path.join(tmp, "bin"))
+        os.makedirs(os.path.join(tmp, "lib"))
+        shutil.copy2(exe, os.path.join(tmp, "bin"))
+        shutil.copy2(lib, os.path.join(tmp, "lib"))
+        os.replace(tmp, d)
+    env = dict(os.environ)
+    env["PATH"] = os.path.join(d, "bin") + os.pathsep + env["PATH"]
+    env["LD_LIBRARY_PATH"] = os.path.join(d, "lib") + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    return env, tag
+
+
 # ---------------------------------------------------------------- one case
 
 class Runner:
-    def __init__(self, work, retry_failed, nice):
+    def __init__(self, work, retry_failed, nice, env=None, build=""):
         self.work = work
+        self.env, self.build = env, build
         self.retry_failed = retry_failed
         self.nice = nice
         self.progress = {}     # name -> simulated time reached
@@ -418,6 +452,7 @@ class Runner:
                        load_start=loads[0], load_end=loads[1],
                        cpu_s=cpu_seconds(os.path.join(d, "log.slurryDemFoam")))
         self.compress_log(d)
+        res["solver_build"] = self.build
         res["complete"] = True
         tmp = os.path.join(d, "result.json.tmp")
         with open(tmp, "w") as f:
@@ -431,7 +466,8 @@ class Runner:
         """slurryDemFoam; STOP after the steady state (+AFTER_STEADY s)"""
         log = open(os.path.join(d, "log.slurryDemFoam"), "w")
         pre = ["nice", "-n", str(self.nice)] if self.nice else []
-        proc = subprocess.Popen(pre + ["slurryDemFoam"], cwd=d, stdout=log, stderr=subprocess.STDOUT)
+        proc = subprocess.Popen(pre + ["slurryDemFoam"], cwd=d, stdout=log, stderr=subprocess.STDOUT,
+                                env=self.env)
         base = os.path.join(d, "postProcessing", "channelStats", "0")
         stopped = False
         while proc.poll() is None:
@@ -601,7 +637,7 @@ def write_csv(results, path):
     rows = sorted(results.values(), key=lambda r: (r["kind"], r["W"], r["dp"], r["cv"], r["seed"], not r["lub"]))
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(CSV_COLUMNS)
         for r in rows:
             out = []
@@ -667,7 +703,8 @@ def main():
         specs, searches = [parse_custom(c) for c in a.case], []
     else:
         specs, searches = plan(mode)
-    runner = Runner(work, a.retry_failed, a.nice)
+    env, build = snapshot_build(work) if not a.report_only else (None, "")
+    runner = Runner(work, a.retry_failed, a.nice, env, build)
     csv_path = os.path.join(out, "study.csv")
 
     results = {}
@@ -685,8 +722,9 @@ def main():
         write_csv(results, csv_path)
         return report(out, csv_path, mode, a)
 
-    print(f"study ({mode}): {len(queue)} planned cases + clog-limit search, {a.j} at a time; "
-          f"work {work}; load average {os.getloadavg()[0]:.2f}", flush=True)
+    print(f"study ({mode}): {len(queue)} planned cases" + (" + the clog-limit search" if searches else "")
+          + f", {a.j} at a time; work {work}; solver build {build} (a copy); "
+          f"load average {os.getloadavg()[0]:.2f}", flush=True)
     t0 = time.time()
     done_est = 0.0
     n_done = n_run = n_fail = 0
