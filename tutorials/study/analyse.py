@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Plots and REPORT.md of the study from its CSV (run by study.py; also
-    analyse.py study.csv outDir [mode]
+    analyse.py study.csv outDir [mode [workDir]]
 by hand). Every figure and number of the report is computed here from the
 CSV and the tutorials' dictionaries; nothing is typed in."""
 import csv
@@ -35,7 +35,7 @@ def load(path):
             for k in list(r):
                 v = r[k]
                 if k in ("name", "group", "kind", "lubrication", "status", "outcome", "flows",
-                         "clogged", "seeding", "error"):
+                         "clogged", "seeding", "solver_build", "error"):
                     continue
                 try:
                     r[k] = float(v) if v != "" else math.nan
@@ -417,6 +417,52 @@ def full_pairs(rows):
     return out
 
 
+def read_series(work, name):
+    """time, sand, fluid of a case's channelStats.dat (None if absent)"""
+    if not work:
+        return None
+    path = os.path.join(work, "cases", name, "postProcessing", "channelStats", "0", "channelStats.dat")
+    if not os.path.isfile(path):
+        return None
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+    if not rows:
+        return None
+    a = np.array([[float(v) for v in r[:3]] for r in rows])
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def fig_full(fulls, work, out):
+    """Time series of each full channel beside its periodic segment"""
+    n = max(len(fulls), 1)
+    fig, axes = plt.subplots(1, n, figsize=(6.2 * n, 4.2), squeeze=False)
+    drawn = False
+    for ax, (f, p) in zip(axes[0], fulls):
+        for r, ls, lab in ((f, "-", "full 0.5 m (0.1-0.4 m window)"), (p, "--", "20 mm segment")):
+            s = read_series(work, r["name"]) if r is not None else None
+            if s is None:
+                continue
+            ax.plot(s[0], s[1], ls, color="tab:brown", label=f"sand, {lab}")
+            ax.plot(s[0], s[2], ls, color="tab:blue", label=f"fluid, {lab}")
+            drawn = True
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("mean velocity [m/s]")
+        ax.set_title(f"W {f['W_mm']:g} mm, {f['dp_Pa']:g} Pa, cv {f['cv']:g}")
+        ax.grid(True, alpha=0.3)
+        legend(ax, fontsize=7)
+    if not drawn:
+        no_data(axes[0][0], "no full-channel time series")
+    save(fig, out, "full_vs_periodic.png")
+    return drawn
+
+
+def invocations(work):
+    path = os.path.join(work, "invocations.csv") if work else ""
+    if not os.path.isfile(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 # ---------------------------------------------------------------- parameters
 
 def tutorial_parameters():
@@ -445,7 +491,7 @@ def tutorial_parameters():
 
 # ---------------------------------------------------------------- report
 
-def report(rows, out, mode, csv_path):
+def report(rows, out, mode, csv_path, work=None):
     global MU
     par = tutorial_parameters()
     try:
@@ -464,6 +510,7 @@ def report(rows, out, mode, csv_path):
     pairs = lubrication_pairs(rows)
     fig_lubrication(pairs, plots)
     fulls = full_pairs(rows)
+    full_plot = bool(fulls) and fig_full(fulls, work, plots)
     drop = os.path.join(out, "plots", "dropTest.png")
 
     ok = [r for r in rows if r["ok"]]
@@ -484,6 +531,12 @@ def report(rows, out, mode, csv_path):
       + (", ".join(sorted({r['status'] for r in bad})) if bad else "none") + f"); solver CPU {cpu / 60:.0f} min,"
       f" sum of case wall times {wall / 60:.0f} min; load average at case starts "
       + (f"{min(loads):.1f}-{max(loads):.1f} (median {np.median(loads):.1f})" if loads else "n/a") + ".")
+    builds = {}
+    for r in rows:
+        builds[r.get("solver_build", "")] = builds.get(r.get("solver_build", ""), 0) + 1
+    w("Solver build (hash of slurryDemFoam and libslurryCoupling.so, column `solver_build`): "
+      + ", ".join(f"`{b or 'unknown'}` ({n} cases)" for b, n in sorted(builds.items()))
+      + ("." if len(builds) <= 1 else "; **mixed builds**: rerun with `-rerun-other-builds` for one."))
     w("Data: [`" + os.path.basename(csv_path) + "`](" + os.path.basename(csv_path) + ") (one row per case).")
     if mode != "full":
         w("")
@@ -763,6 +816,9 @@ def report(rows, out, mode, csv_path):
                     if p is not None and f["ok"] and p["ok"] and p["sand_velocity"] > 0 else "-")
             w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} |")
         w("")
+        if full_plot:
+            w("![full vs periodic](plots/full_vs_periodic.png)")
+            w("")
         w("The full channel is measured in its 0.1-0.4 m window (tutorial channelStats), the segment over its "
           "whole length; the full channel runs with fixed inlet/outlet pressures and re-injected sand.")
     else:
@@ -781,6 +837,19 @@ def report(rows, out, mode, csv_path):
         c = [r["cpu_s"] for r in rs if math.isfinite(r["cpu_s"])]
         rate = [r["cpu_s"] / r["sim_time_s"] for r in rs if math.isfinite(r["cpu_s"]) and r["sim_time_s"] > 0]
         w(f"| {k} | {W:g} | {len(rs)} | {sum(c) / 60:.1f} | {np.mean(rate) if rate else math.nan:.1f} |")
+    w("")
+    inv = invocations(work)
+    if inv:
+        wall_inv = sum(float(i["wall_s"]) for i in inv)
+        lo = min(float(i["load_start"]) for i in inv)
+        hi = max(max(float(i["load_start"]), float(i["load_end"])) for i in inv)
+        w(f"Wall time of the sweep: {wall_inv / 60:.0f} min over {len(inv)} invocation(s) of `Allrun` "
+          f"({', '.join(i['jobs'] + ' jobs' for i in inv)} on {inv[-1]['nproc']} cores; load average "
+          f"{lo:.1f}-{hi:.1f} at their starts and ends: the machine was shared, so this is pessimistic).")
+    nproc = int(inv[-1]["nproc"]) if inv else (os.cpu_count() or 1)
+    w(f"Solver CPU {cpu / 60:.0f} min in all: on {nproc} free cores that is about {cpu / 60 / nproc:.0f} min of "
+      "wall time (the cases are independent single-core runs; the pool keeps every core busy until the "
+      "clog-limit search waits for its previous level).")
     w("")
     w("## Known limits of these figures")
     w("")
@@ -802,8 +871,9 @@ def main(argv):
         sys.exit(__doc__)
     csv_path, out = argv[1], argv[2]
     mode = argv[3] if len(argv) > 3 else "full"
+    work = argv[4] if len(argv) > 4 else None
     rows = load(csv_path)
-    report(rows, out, mode, csv_path)
+    report(rows, out, mode, csv_path, work)
     print(f"analyse: {len(rows)} cases -> {out}/REPORT.md, {out}/plots/*.png")
     return 0
 

@@ -403,8 +403,9 @@ def snapshot_build(work):
 # ---------------------------------------------------------------- one case
 
 class Runner:
-    def __init__(self, work, retry_failed, nice, env=None, build=""):
+    def __init__(self, work, retry_failed, nice, env=None, build="", rerun_other_builds=False):
         self.work = work
+        self.rerun_other_builds = rerun_other_builds
         self.env, self.build = env, build
         self.retry_failed = retry_failed
         self.nice = nice
@@ -425,6 +426,8 @@ class Runner:
             return None
         if res.get("status") != "ok" and self.retry_failed:
             return None
+        if self.rerun_other_builds and res.get("solver_build") != self.build:
+            return None
         return res
 
     def run(self, s):
@@ -437,6 +440,7 @@ class Runner:
             shutil.rmtree(d)
         os.makedirs(d)
         start = time.time()
+        started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start))
         loads = [os.getloadavg()[0], math.nan]
         seeding = ""
         try:
@@ -453,6 +457,7 @@ class Runner:
                        cpu_s=cpu_seconds(os.path.join(d, "log.slurryDemFoam")))
         self.compress_log(d)
         res["solver_build"] = self.build
+        res["started_utc"] = started
         res["complete"] = True
         tmp = os.path.join(d, "result.json.tmp")
         with open(tmp, "w") as f:
@@ -690,6 +695,8 @@ def main():
     ap.add_argument("-case", action="append", default=[], metavar="SPEC",
                     help="run these cases instead of a plan: kind=periodic,W=2,dp=1000,cv=0.1[,seed=1,lub=1,end=0.3]")
     ap.add_argument("-retry-failed", action="store_true", help="run failed cases again")
+    ap.add_argument("-rerun-other-builds", action="store_true",
+                    help="run again the finished cases made by another solver build (column solver_build)")
     ap.add_argument("-nice", type=int, default=0, help="nice level of the solvers (default 0)")
     ap.add_argument("-report-only", action="store_true", help="CSV, plots and report from the finished cases")
     ap.add_argument("-no-report", action="store_true", help="CSV only")
@@ -704,7 +711,7 @@ def main():
     else:
         specs, searches = plan(mode)
     env, build = snapshot_build(work) if not a.report_only else (None, "")
-    runner = Runner(work, a.retry_failed, a.nice, env, build)
+    runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds)
     csv_path = os.path.join(out, "study.csv")
 
     results = {}
@@ -720,12 +727,13 @@ def main():
             if r.get("complete"):
                 results[name] = r
         write_csv(results, csv_path)
-        return report(out, csv_path, mode, a)
+        return report(out, csv_path, mode, a, work)
 
     print(f"study ({mode}): {len(queue)} planned cases" + (" + the clog-limit search" if searches else "")
           + f", {a.j} at a time; work {work}; solver build {build} (a copy); "
           f"load average {os.getloadavg()[0]:.2f}", flush=True)
     t0 = time.time()
+    load0 = os.getloadavg()[0]
     done_est = 0.0
     n_done = n_run = n_fail = 0
     failures = []
@@ -786,6 +794,15 @@ def main():
                 states = ", ".join(f"{k} t={runner.progress.get(k, (0, 0))[0]:.2f}s" for k in running)
                 print(f"  running: {states}", flush=True)
     write_csv(results, csv_path)
+    # one line per invocation (a resumed study has several): the report
+    # states the sweep's wall time from these
+    inv = os.path.join(work, "invocations.csv")
+    new_file = not os.path.isfile(inv)
+    with open(inv, "a") as f:
+        if new_file:
+            f.write("start_utc,wall_s,cases_run,cases_kept,not_ok,jobs,nproc,load_start,load_end,solver_build\n")
+        f.write(f"{time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime(t0))},{time.time() - t0:.0f},{n_run},"
+                f"{n_done - n_run},{n_fail},{a.j},{os.cpu_count()},{load0:.2f},{os.getloadavg()[0]:.2f},{build}\n")
     for se in searches:
         if se.note:
             print(f"clog limit W {se.W * 1e3:g} mm: {se.note}")
@@ -794,7 +811,7 @@ def main():
     if not a.no_report:
         if mode in ("full", "quick"):
             drop_test(work, out)
-        rc = report(out, csv_path, mode, a)
+        rc = report(out, csv_path, mode, a, work)
         if rc:
             return rc
     return 0
@@ -830,10 +847,10 @@ def drop_test(work, out):
         f.write("\n".join(lines) + "\n")
 
 
-def report(out, csv_path, mode, a):
+def report(out, csv_path, mode, a, work):
     if a.no_report:
         return 0
-    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode]
+    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode, work]
     return subprocess.run(cmd).returncode
 
 
