@@ -407,6 +407,9 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     particleVolume_(0),
     clippedVolume_(0),
     momentumImbalance_(0),
+    couplingNumber_(0),
+    couplingNumberCell_(-1),
+    couplingWarned_(false),
     frozen_(false),
     explicitDrag_(false),
     explicitRatio_(0)
@@ -569,13 +572,38 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
 }
 
 
+namespace
+{
+    //- Largest drag coupling number before the warning (see reportExchange)
+    constexpr Foam::scalar couplingNumberLimit = 0.1;
+}
+
+
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
 {
     Info<< "DEM: solid volume mapped " << mappedVolume_ << " of " << particleVolume_
         << " m3, relative error " << (mappedVolume_ - particleVolume_)/max(particleVolume_, VSMALL)
         << " (clipped at porosityMin " << clippedVolume_ << "), momentum exchange imbalance "
-        << momentumImbalance_ << endl;
+        << momentumImbalance_ << ", drag coupling number " << couplingNumber_ << endl;
+    if (couplingNumber_ > couplingNumberLimit && !couplingWarned_)
+    {
+        couplingWarned_ = true;
+        WarningInFunction
+            << "drag coupling number deltaT K/(rho eps) = " << couplingNumber_
+            << " in cell " << couplingNumberCell_ << " at "
+            << mesh_.C()[couplingNumberCell_] << " (time " << mesh_.time().timeName()
+            << ") is above " << couplingNumberLimit << ":" << nl
+            << "    the fluid step is not short against the fluid's drag"
+            << " relaxation time, and the staggered exchange (grains see the"
+            << " fluid velocity of the start of the step) biases the mean"
+            << " velocities: +3 to +7 % at 0.07, +27 % at 0.14 on the 4 mm"
+            << " periodic segment." << nl
+            << "    Reduce deltaT in system/controlDict to at most "
+            << mesh_.time().deltaTValue()*0.5*couplingNumberLimit/couplingNumber_
+            << " s (keeping the DEM step: nSubsteps in constant/couplingProperties"
+            << " in proportion). (Reported once.)" << endl;
+    }
 }
 
 
@@ -644,6 +672,7 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     vectorField& Fc = fields_.particleForceExplicit.primitiveFieldRef();
     Kc = 0;
     vectorField dragSum(mesh_.nCells(), Zero);
+    scalarField KSum(mesh_.nCells(), Zero);
     vector totalDrag(Zero);
     if (system_->time() > 0 || frozen_)
     {
@@ -656,6 +685,7 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
               : toFoam(system_->averageDragForce(i));
             dragSum[cells[i]] += F;
             totalDrag += F;
+            KSum[cells[i]] += KOfId_[ids[i]];
             if (!explicitDrag_) Kc[cells[i]] += KOfId_[ids[i]];
         }
     }
@@ -667,6 +697,16 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
 
     const vector fluidTotal = sum((Fc - Kc*U)*V);
     momentumImbalance_ = mag(fluidTotal + totalDrag)/max(mag(totalDrag), VSMALL);
+
+    // The fluid relaxes towards the grains at the rate K/(rho eps); the
+    // grains see the fluid velocity of the start of the step
+    const scalarField number
+    (
+        mesh_.time().deltaTValue()*KSum/V
+       /(fields_.rho.value()*fields_.porosity.primitiveField())
+    );
+    couplingNumberCell_ = number.size() ? findMax(number) : -1;
+    couplingNumber_ = couplingNumberCell_ >= 0 ? number[couplingNumberCell_] : 0;
 }
 
 

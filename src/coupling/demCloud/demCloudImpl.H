@@ -102,6 +102,12 @@ class demCloudImpl
     scalar clippedVolume_;
     //- Relative momentum imbalance of the last exchange
     scalar momentumImbalance_;
+    //- Largest deltaT K/(rho eps) of a cell: the fluid step against the
+    //  fluid's drag relaxation time (staggered-coupling error), and
+    //  whether its warning was given
+    scalar couplingNumber_;
+    label couplingNumberCell_;
+    mutable bool couplingWarned_;
     //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
     bool frozen_;
 
