@@ -537,6 +537,10 @@ def report(rows, out, mode, csv_path, work=None):
     w("Solver build (hash of slurryDemFoam and libslurryCoupling.so, column `solver_build`): "
       + ", ".join(f"`{b or 'unknown'}` ({n} cases)" for b, n in sorted(builds.items()))
       + ("." if len(builds) <= 1 else "; **mixed builds**: rerun with `-rerun-other-builds` for one."))
+    for b in sorted(builds):
+        src = os.path.join(work or "", f"build-{b}", "SOURCE")
+        if b and os.path.isfile(src):
+            w(f"Build `{b}`: {open(src).read().strip()}.")
     w("Data: [`" + os.path.basename(csv_path) + "`](" + os.path.basename(csv_path) + ") (one row per case).")
     if mode != "full":
         w("")
@@ -853,9 +857,11 @@ def report(rows, out, mode, csv_path, work=None):
     w("")
     w("## Known limits of these figures")
     w("")
-    w("- The fluid step is not converged (README, \"known problem\"): on the 4 mm segment a fluid step of 2.4e-4 s "
-      "gave +25 % and 6e-5 s a near stop against the default 1.2e-4 s used here. Every velocity above carries that "
-      "doubt until it is resolved; the study takes its settings from the tutorials so a fix applies on a rerun.")
+    w("- Fluid step: README listed the dependence of the 4 mm segment's velocities on the fluid step as a known "
+      "problem (a fluid step of 2.4e-4 s gave +25 %, 6e-5 s a near stop, against the default 1.2e-4 s used here) "
+      "while this study was set up; check README for its current state and the build line above for the solver "
+      "these figures come from. The study takes every setting from the tutorials, so a fix applies on a rerun "
+      "(`-rerun-other-builds`).")
     w("- Two cells across overestimate the fluid velocity by about 56 % and the sand by about 11 % against 8 cells "
       "(tests/benchmarks/pareto); the reference used two cells, so the comparison is like for like, not converged.")
     w("- Seed-to-seed noise of a segment's velocity is 3-4 % (pareto); one seed per grid point.")

@@ -369,6 +369,20 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
 
 # ---------------------------------------------------------------- the build
 
+def build_source(exe, lib):
+    """One line: the tree's commit and whether its sources differed from it,
+    and the binaries' modification times (the report states it)"""
+    def git(*args):
+        r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True, text=True)
+        return r.stdout.strip() if r.returncode == 0 else ""
+    head = git("log", "-1", "--format=%h (%ad)", "--date=format:%Y-%m-%d %H:%M")
+    dirty = git("status", "--porcelain", "--", "src", "applications")
+    stamp = lambda f: time.strftime("%H:%M:%S UTC", time.gmtime(os.path.getmtime(f)))
+    return (f"tree at commit {head or 'unknown'}"
+            + (" with uncommitted changes in src/ or applications/" if dirty else "")
+            + f"; slurryDemFoam built {stamp(exe)}, libslurryCoupling.so {stamp(lib)}")
+
+
 def snapshot_build(work):
     """Copy slurryDemFoam and libslurryCoupling.so into work/build-<hash>
     and run every case of this invocation with that copy: a rebuild of the
@@ -393,6 +407,8 @@ def snapshot_build(work):
         os.makedirs(os.path.join(tmp, "lib"))
         shutil.copy2(exe, os.path.join(tmp, "bin"))
         shutil.copy2(lib, os.path.join(tmp, "lib"))
+        with open(os.path.join(tmp, "SOURCE"), "w") as f:
+            f.write(build_source(exe, lib) + "\n")
         os.replace(tmp, d)
     env = dict(os.environ)
     env["PATH"] = os.path.join(d, "bin") + os.pathsep + env["PATH"]
