@@ -585,7 +585,8 @@ void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
     Info<< "DEM: solid volume mapped " << mappedVolume_ << " of " << particleVolume_
         << " m3, relative error " << (mappedVolume_ - particleVolume_)/max(particleVolume_, VSMALL)
         << " (clipped at porosityMin " << clippedVolume_ << "), momentum exchange imbalance "
-        << momentumImbalance_ << ", drag coupling number " << couplingNumber_ << endl;
+        << momentumImbalance_ << nl
+        << "DEM: drag coupling number deltaT K/(rho eps) " << couplingNumber_ << endl;
     if (couplingNumber_ > couplingNumberLimit && !couplingWarned_)
     {
         couplingWarned_ = true;
