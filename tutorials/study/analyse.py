@@ -296,15 +296,14 @@ def clog_limits(rows):
                 lo = c
             else:
                 break
-        hi = next((c for c, v in zip(cvs, p) if lo is not None and c > lo and v == 1.0), None)
-        if lo is None:
-            hi = next((c for c, v in zip(cvs, p) if v == 1.0), None)
+        hi = next((c for c, v in zip(cvs, p) if (lo is None or c > lo) and v == 1.0), None)
+        first = next((c for c, v in zip(cvs, p) if (lo is None or c > lo) and v > 0), None)
         c50 = None
         for (c0, p0), (c1, p1) in zip(zip(cvs, p), zip(cvs[1:], p[1:])):
             if p0 < 0.5 <= p1:
                 c50 = c0 + (0.5 - p0) / (p1 - p0) * (c1 - c0)
                 break
-        out[W] = dict(cvs=cvs, p=p, n=n, lo=lo, hi=hi, c50=c50, flow_all=flow_all,
+        out[W] = dict(cvs=cvs, p=p, n=n, lo=lo, hi=hi, first=first, c50=c50, flow_all=flow_all,
                       seeds=max(n) if n else 0)
     return out
 
@@ -318,8 +317,8 @@ def fig_clog(rows, limits, out):
         if not L or not L["cvs"]:
             continue
         ax.plot(L["cvs"], L["p"], "o-", color=c, label=f"W {W:g} mm (n seeds per point: {min(L['n'])}-{max(L['n'])})")
-        if L["lo"] is not None and L["hi"] is not None:
-            ax.axvspan(L["lo"], L["hi"], color=c, alpha=0.12)
+        if L["lo"] is not None and L["first"] is not None:
+            ax.axvspan(L["lo"], L["first"], color=c, alpha=0.12)
         if L["c50"] is not None:
             ax.axvline(L["c50"], color=c, ls="--", lw=1)
         if W in REFERENCE_LIMIT:
@@ -328,7 +327,7 @@ def fig_clog(rows, limits, out):
     ax.set_xlabel("cv")
     ax.set_ylabel(f"clog probability at {DP_LIMIT} Pa")
     ax.set_ylim(-0.05, 1.05)
-    ax.set_title("clogged fraction of seeds; band: last all-flowing to first all-clogged cv")
+    ax.set_title("clogged fraction of seeds; band: last all-flowing to first clogging cv", fontsize=10)
     ax.grid(True, alpha=0.3)
     legend(ax, fontsize=7)
     ax = axes[1]
@@ -588,8 +587,8 @@ def report(rows, out, mode, csv_path, work=None):
     else:
         w("- No flowing case: nothing to compare.")
     w("")
-    w("| W mm | dp Pa | sand slope (R2, points) | fluid slope (R2, points) | sand - fluid |")
-    w("| --- | --- | --- | --- | --- |")
+    w("| W mm | dp Pa | sand slope (R2, points) | fluid slope (R2, points) | sand - fluid | sand slope cv <= 0.18 / >= 0.28 |")
+    w("| --- | --- | --- | --- | --- | --- |")
     slopes = {"sand_velocity": {}, "fluid_velocity": {}}
     for (W, dp, key), (f, npts) in sorted(fits.items()):
         if f and npts >= 3:
@@ -600,7 +599,12 @@ def report(rows, out, mode, csv_path, work=None):
             ff, nf = fits.get((W, dp, "fluid_velocity"), (None, 0))
             cell = lambda f, n: f"{f[1]:.2f} ({f[2]:.2f}, {n})" if f else f"- ({n})"
             diff = f"{fs[1] - ff[1]:+.2f}" if fs and ff else "-"
-            w(f"| {W:g} | {dp:g} | {cell(fs, ns)} | {cell(ff, nf)} | {diff} |")
+            pieces = []
+            for part in (lambda c: c <= 0.18 + 1e-9, lambda c: c >= 0.28 - 1e-9):
+                sel = [r for r in base_rows(rows, W) if r["flowing"] and r["dp_Pa"] == dp and part(r["cv"])]
+                f2 = fit_power([r["cv"] for r in sel], [r["sand_velocity"] for r in sel])
+                pieces.append(f"{f2[1]:.2f} ({len(sel)})" if f2 else f"- ({len(sel)})")
+            w(f"| {W:g} | {dp:g} | {cell(fs, ns)} | {cell(ff, nf)} | {diff} | {' / '.join(pieces)} |")
     w("")
     allslopes = [v for d in slopes.values() for v in d.values()]
     if allslopes:
@@ -613,12 +617,23 @@ def report(rows, out, mode, csv_path, work=None):
         r2 = [f[2] for (f, n) in fits.values() if f and n >= 3]
         neg = all(v < 0 for v in allslopes)
         spread = np.std(allslopes)
-        verdict = ("**agrees**" if (len(slower) == len(flowing) and neg and spread < 0.35 * abs(np.mean(allslopes)))
+        pair_diff = [abs(slopes["sand_velocity"][k] - slopes["fluid_velocity"][k])
+                     for k in slopes["sand_velocity"] if k in slopes["fluid_velocity"]]
+        parallel = bool(pair_diff) and max(pair_diff) < 0.2
+        power = min(r2) >= 0.95
+        verdict = ("**agrees**" if len(slower) == len(flowing) and neg and parallel and power
                    else "**partly**" if len(slower) == len(flowing) and neg else "**differs**")
-        w(f"- Verdict: {verdict}. Every fitted slope negative: {'yes' if neg else 'no'}; spread of all slopes "
-          f"(std) {spread:.2f} around {np.mean(allslopes):.2f}; R2 of the power laws {min(r2):.2f}-{max(r2):.2f}. "
+        w(f"- Verdict: {verdict}. Sand slower everywhere: {'yes' if len(slower) == len(flowing) else 'no'}; "
+          f"every fitted slope negative: {'yes' if neg else 'no'}; sand and fluid slopes within 0.2 of each other "
+          f"(parallel) at every pressure: {'yes' if parallel else 'no'} (largest difference "
+          f"{max(pair_diff) if pair_diff else math.nan:.2f}); single power laws (R2 >= 0.95): "
+          f"{'yes' if power else 'no'} (R2 {min(r2):.2f}-{max(r2):.2f}); spread of all slopes (std) {spread:.2f} "
+          f"around {np.mean(allslopes):.2f}. "
           "Parallel lines in log-log = similar slopes across pressures and between phases; the table gives the "
           "difference. The reference gives no slope values to compare numbers with.")
+        w("- Why a knee can appear: with two cells across, a uniformly spread sand gives cells of porosity about "
+          "1 - cv, and the drag closure (Gidaspow's switch, as in the reference) changes from Wen-Yu to Ergun at "
+          "porosity 0.8, i.e. cv 0.2, between the grid's 0.18 and 0.28: the last column fits the two sides apart.")
     else:
         w("- Verdict: not enough flowing concentrations per pressure (>= 3) to fit power laws.")
     w("")
@@ -671,13 +686,13 @@ def report(rows, out, mode, csv_path, work=None):
     w("")
     w("![clog limit](plots/clog_limit.png)")
     w("")
-    w(f"| W mm | W/d | reference | ours: last cv where every seed flows | first cv where every seed clogs | 50 % clog point | seeds per cv | clog probability by cv ({DP_LIMIT} Pa) |")
-    w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    w(f"| W mm | W/d | reference | ours: largest cv where every seed flows (and every lower one) | next cv: first clog | first cv where every seed clogs | 50 % clog point | seeds per cv | clog probability by cv ({DP_LIMIT} Pa, seeds) |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     d_mm = float(par["diameter"]) * 1e3 if par["diameter"] != "?" else 0.6
     for W in Ws:
         Lm = limits[W]
         probs = ", ".join(f"{c:g}: {p:.2f} ({n})" for c, p, n in zip(Lm["cvs"], Lm["p"], Lm["n"]))
-        w(f"| {W:g} | {W / d_mm:.1f} | {REFERENCE_LIMIT.get(W, 'n/a')} | {fmt(Lm['lo'])} | {fmt(Lm['hi'])} | "
+        w(f"| {W:g} | {W / d_mm:.1f} | {REFERENCE_LIMIT.get(W, 'n/a')} | {fmt(Lm['lo'])} | {fmt(Lm['first'])} | {fmt(Lm['hi'])} | "
           f"{fmt(Lm['c50'])} | {min(Lm['n']) if Lm['n'] else 0}-{Lm['seeds']} | {probs} |")
     w("")
     for W in Ws:
@@ -698,14 +713,20 @@ def report(rows, out, mode, csv_path, work=None):
         Lm, ref = limits[W], REFERENCE_LIMIT.get(W)
         if ref is None:
             continue
-        est = Lm["c50"] if Lm["c50"] is not None else Lm["lo"]
-        if est is None:
-            w(f"- W {W:g} mm: no flowing cv at {DP_LIMIT} Pa; the reference's {ref} is not reproduced.")
+        if Lm["lo"] is None:
+            w(f"- W {W:g} mm: no cv flows in every seed at {DP_LIMIT} Pa; the reference's {ref} is not reproduced "
+              "(**differs**).")
             continue
-        inside = Lm["lo"] is not None and Lm["hi"] is not None and Lm["lo"] - 1e-9 <= ref <= Lm["hi"] + 1e-9
-        w(f"- W {W:g} mm: ours {fmt(est)} against {ref} ({pct(est / ref - 1)}); the reference value "
-          + ("lies inside" if inside else "lies outside") + " our transition band "
-          f"[{fmt(Lm['lo'])}, {fmt(Lm['hi'])}]. Verdict: **{'agrees' if inside else 'differs'}**.")
+        upper = Lm["first"]
+        c50 = (f"50 % clog probability at cv {Lm['c50']:.3f}" if Lm["c50"] is not None else
+               f"the clog probability stays below 1/2 up to the largest cv tested ({max(Lm['cvs']):g}: "
+               f"{Lm['p'][-1]:.2f})")
+        inside = Lm["lo"] - 1e-9 <= ref <= (upper if upper is not None else math.inf) + 1e-9
+        w(f"- W {W:g} mm: every seed flows up to cv {Lm['lo']:g} (the reference: {ref}, {pct(Lm['lo'] / ref - 1)})"
+          + (f"; the first clog at cv {upper:g}" if upper is not None else "; no clog up to the largest cv tested")
+          + f"; {c50}. Verdict: **{'agrees' if inside else 'differs'}**"
+          + ("" if inside else f" (the reference's limit is outside our transition [{Lm['lo']:g}, "
+             f"{fmt(upper)}])") + ".")
     w(f"- A periodic segment is {SEGMENT * 1e3:g} mm of the {REF_LENGTH * 1e3:g} mm channel: if arches form "
       f"independently, a full channel clogs with probability 1 - (1 - p)^{REF_LENGTH / SEGMENT:g} within the same "
       "time, so the segments' limit is an upper bound for the full channel's (see the full-channel check below).")
@@ -864,7 +885,29 @@ def report(rows, out, mode, csv_path, work=None):
       "(`-rerun-other-builds`).")
     w("- Two cells across overestimate the fluid velocity by about 56 % and the sand by about 11 % against 8 cells "
       "(tests/benchmarks/pareto); the reference used two cells, so the comparison is like for like, not converged.")
-    w("- Seed-to-seed noise of a segment's velocity is 3-4 % (pareto); one seed per grid point.")
+    groups = {}
+    for r in rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            groups.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r)
+    multi = {k: v for k, v in groups.items() if len(v) >= 2}
+    if multi:
+        w("- Seed-to-seed spread, measured where several seeds flowed (the grid has one seed per point):")
+        w("")
+        w("  | W mm | dp Pa | cv | flowing seeds | sand mean (min-max) m/s | fluid mean (min-max) m/s | ratio (min-max) |")
+        w("  | --- | --- | --- | --- | --- | --- | --- |")
+        spreads = []
+        for (W, dp, cv), v in sorted(multi.items()):
+            s = [r["sand_velocity"] for r in v]
+            f = [r["fluid_velocity"] for r in v]
+            q = [r["ratio"] for r in v]
+            spreads.append((max(s) - min(s)) / np.mean(s))
+            w(f"  | {W:g} | {dp:g} | {cv:g} | {len(v)} | {np.mean(s):.3f} ({min(s):.3f}-{max(s):.3f}) | "
+              f"{np.mean(f):.3f} ({min(f):.3f}-{max(f):.3f}) | {min(q):.3f}-{max(q):.3f} |")
+        w("")
+        w(f"  The sand velocity's range between seeds is {100 * min(spreads):.0f}-{100 * max(spreads):.0f} % of its "
+          "mean: single-seed differences smaller than that are not resolved.")
+    else:
+        w("- One seed per grid point; the seed-to-seed noise of a segment's velocity was 3-4 % in tests/benchmarks/pareto.")
     if bad:
         w("- Cases without a result: " + "; ".join(f"{r['name']} ({r['status']}: {r['error'][:150]})" for r in bad))
     w("")
