@@ -332,7 +332,7 @@ def fig_clog(rows, limits, out):
     legend(ax, fontsize=7)
     ax = axes[1]
     marks = {"steady": ("o", "tab:green"), "accelerating": ("^", "tab:olive"), "unsettled": ("D", "tab:olive"),
-             "slowing": ("v", "tab:orange"), "clogged": ("x", "tab:red")}
+             "slowing": ("v", "tab:orange"), "intermittent": ("P", "tab:purple"), "clogged": ("x", "tab:red")}
     seen = set()
     for i, W in enumerate(Ws):
         for r in base_rows(rows, W):

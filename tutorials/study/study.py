@@ -346,22 +346,10 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
     res.update(granular_temperature=T, fluctuation_energy_J=E)
     # outcome: clogged (channelStats' clog, or the sand at rest against a
     # moving fluid from the start, when the clog detector has no reference)
-    jammed = Runner.jammed(base)
-    if t_clog is not None or jammed:
-        outcome = "clogged"
-        if t_clog is None:
-            res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < 0.02 * np.maximum(rows[:, 2], 1e-30))])
-    elif t_steady is not None:
-        outcome = "steady"
-    elif drift < -0.05:
-        outcome = "slowing"
-    elif drift > 0.05:
-        outcome = "accelerating"
-    else:
-        outcome = "unsettled"
-    res["outcome"] = outcome
-    res["clogged"] = outcome == "clogged"
-    res["flows"] = outcome in ("steady", "accelerating", "unsettled")
+    if t_clog is None and Runner.jammed(base):
+        res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < JAM_RATIO * np.maximum(rows[:, 2], 1e-30))])
+        res["jammed"] = True
+    res.update(classify(res))
     res["status"] = "ok" if solver_ok else "failed"
     res["error"] = solver_error
     return res
@@ -414,6 +402,36 @@ def snapshot_build(work):
     env["PATH"] = os.path.join(d, "bin") + os.pathsep + env["PATH"]
     env["LD_LIBRARY_PATH"] = os.path.join(d, "lib") + os.pathsep + env.get("LD_LIBRARY_PATH", "")
     return env, tag
+
+
+def classify(res):
+    """Outcome of a finished run from its measurements:
+      clogged       channelStats' clog, or the sand at rest from the start
+      steady        channelStats' steady state
+      intermittent  no steady state, the sand velocity fluctuating by more
+                    than 10 % (std/mean over the averaging window)
+      slowing, accelerating  no steady state, the sand drifting by more
+                    than 5 % across the averaging window
+      unsettled     none of these (still within 5 %, not yet steady)
+    flows = flows at constant velocity, the reference's criterion: steady,
+    accelerating (spinning up at endTime) or unsettled."""
+    def num(k):
+        v = res.get(k)
+        return float(v) if isinstance(v, (int, float)) else math.nan
+    if math.isfinite(num("time_to_clog_s")) or res.get("jammed"):
+        outcome = "clogged"
+    elif math.isfinite(num("steady_time_s")):
+        outcome = "steady"
+    elif abs(num("sand_std")) > 0.1 * abs(num("sand_velocity")):
+        outcome = "intermittent"
+    elif num("drift_sand") < -0.05:
+        outcome = "slowing"
+    elif num("drift_sand") > 0.05:
+        outcome = "accelerating"
+    else:
+        outcome = "unsettled"
+    return dict(outcome=outcome, clogged=outcome == "clogged",
+                flows=outcome in ("steady", "accelerating", "unsettled"))
 
 
 # ---------------------------------------------------------------- one case
@@ -562,11 +580,16 @@ class LimitSearch:
                 return None
             if r.get("status") != "ok":
                 continue
-            out.append(0.0 if r["flows"] else 1.0)
+            out.append(0.0 if classify(r)["flows"] else 1.0)
         return float(np.mean(out)) if out else math.nan
 
     def next_jobs(self, results):
-        """New specs once the previous stage is complete, [] while waiting"""
+        """New specs once the previous stage is complete, [] while waiting.
+        grid: the bracket from seed 1 (the last grid cv before the first
+        that does not flow); bracket: seeds 2 and 3 at both ends, moving the
+        bracket down (up) a grid step while its lower (upper) end clogs in
+        half the seeds or more (flows in more than half); bisect: `levels`
+        midpoints with every seed"""
         if self.done:
             return []
         if self.stage == "grid":
@@ -585,9 +608,33 @@ class LimitSearch:
                 return []
             self.lo, self.hi = lo, self.cvs[self.cvs.index(lo) + 1]
             self.stage = "bracket"
-            return [self.spec(cv, sd) for cv in (self.lo, self.hi) for sd in self.seeds[1:]]
-        if self.stage in ("bracket", "bisect"):
-            if self.stage == "bisect":
+        if self.stage == "bracket":
+            need = [self.spec(cv, sd) for cv in (self.lo, self.hi) for sd in self.seeds
+                    if case_name(self.spec(cv, sd)) not in results]
+            if need:
+                return need
+            plo = self.clog_fraction(results, self.lo, self.seeds)
+            phi = self.clog_fraction(results, self.hi, self.seeds)
+            i = self.cvs.index(self.lo) if self.lo in self.cvs else None
+            if plo >= 0.5 and i is not None and i > 0:
+                self.lo, self.hi = self.cvs[i - 1], self.lo
+                return self.next_jobs(results)
+            if plo >= 0.5:
+                self.done = True
+                self.note = f"the lowest cv {self.lo} clogs in half the seeds or more"
+                return []
+            j = self.cvs.index(self.hi) if self.hi in self.cvs else None
+            if phi < 0.5 and j is not None and j + 1 < len(self.cvs):
+                self.lo, self.hi = self.hi, self.cvs[j + 1]
+                return self.next_jobs(results)
+            if phi < 0.5:
+                self.done = True
+                self.note = f"the largest cv {self.hi} clogs in fewer than half the seeds"
+                return []
+            self.stage = "bisect"
+            self.mid = None
+        if self.stage == "bisect":
+            if self.mid is not None:
                 p = self.clog_fraction(results, self.mid, self.seeds)
                 if p is None:
                     return []
@@ -596,14 +643,10 @@ class LimitSearch:
                         self.lo = self.mid
                     else:
                         self.hi = self.mid
-            else:
-                if any(self.clog_fraction(results, cv, self.seeds) is None for cv in (self.lo, self.hi)):
-                    return []
             if self.level >= self.levels:
                 self.done = True
                 return []
             self.level += 1
-            self.stage = "bisect"
             self.mid = round(0.5 * (self.lo + self.hi), 3)
             return [self.spec(self.mid, sd) for sd in self.seeds]
         return []
@@ -661,6 +704,8 @@ def write_csv(results, path):
         w = csv.writer(f, lineterminator="\n")
         w.writerow(CSV_COLUMNS)
         for r in rows:
+            if r.get("status") == "ok":
+                r = dict(r, **classify(r))   # results of older drivers too
             out = []
             for c in CSV_COLUMNS:
                 if c == "W_mm":
