@@ -8,6 +8,7 @@ import math
 import os
 import re
 import sys
+import time
 
 import numpy as np
 
@@ -35,7 +36,7 @@ def load(path):
             for k in list(r):
                 v = r[k]
                 if k in ("name", "group", "kind", "lubrication", "status", "outcome", "flows",
-                         "clogged", "seeding", "solver_build", "error"):
+                         "clogged", "seeding", "solver_build", "started_utc", "error"):
                     continue
                 try:
                     r[k] = float(v) if v != "" else math.nan
@@ -871,6 +872,18 @@ def report(rows, out, mode, csv_path, work=None):
         w(f"Wall time of the sweep: {wall_inv / 60:.0f} min over {len(inv)} invocation(s) of `Allrun` "
           f"({', '.join(i['jobs'] + ' jobs' for i in inv)} on {inv[-1]['nproc']} cores; load average "
           f"{lo:.1f}-{hi:.1f} at their starts and ends: the machine was shared, so this is pessimistic).")
+    import calendar
+    spans = []
+    for r in rows:
+        s = r.get("started_utc") or ""
+        if s and math.isfinite(r["wall_s"]):
+            t0 = calendar.timegm(time.strptime(s, "%Y-%m-%dT%H:%M:%SZ"))
+            spans.append((t0, t0 + r["wall_s"]))
+    if spans:
+        first, last = min(a for a, _ in spans), max(b for _, b in spans)
+        w(f"First case start to last case end: {(last - first) / 60:.0f} min "
+          f"({time.strftime('%H:%M', time.gmtime(first))}-{time.strftime('%H:%M', time.gmtime(last))} UTC, "
+          f"{len(spans)} of {len(rows)} cases timestamped), including the driver's restarts.")
     nproc = int(inv[-1]["nproc"]) if inv else (os.cpu_count() or 1)
     w(f"Solver CPU {cpu / 60:.0f} min in all: on {nproc} free cores that is about {cpu / 60 / nproc:.0f} min of "
       "wall time (the cases are independent single-core runs; the pool keeps every core busy until the "

@@ -63,7 +63,7 @@ CSV_COLUMNS = [
     "sand_velocity", "fluid_velocity", "ratio", "sand_std", "fluid_std", "drift_sand",
     "cv_measured", "area_fraction", "n_particles", "coordination_pp", "coordination_pw",
     "granular_temperature", "fluctuation_energy_J", "sim_time_s", "avg_from_s",
-    "cpu_s", "wall_s", "load_start", "load_end", "seeding", "solver_build", "error"]
+    "cpu_s", "wall_s", "started_utc", "load_start", "load_end", "seeding", "solver_build", "error"]
 
 
 def fmt_cv(cv):
@@ -842,7 +842,7 @@ def main():
                 scale = elapsed / consumed if n_run and consumed > 0 else None
                 pending = sum(0 if se.done else 1 for se in searches)
                 eta = f"~{hms(left * scale)}" if scale else "estimating"
-                what = r.get("outcome", "") if r.get("status") == "ok" else f"{r.get('status')}: {r.get('error', '')[:160]}"
+                what = classify(r)["outcome"] if r.get("status") == "ok" else f"{r.get('status')}: {r.get('error', '')[:160]}"
                 vel = (f" sand {r['sand_velocity']:.4g} fluid {r['fluid_velocity']:.4g} ratio {r['ratio']:.3f}"
                        if r.get("status") == "ok" else "")
                 took = "" if r.get("skipped") else f" ({hms(r.get('wall_s', 0))} wall)"
