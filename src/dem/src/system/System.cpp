@@ -266,6 +266,30 @@ void System<Dim>::addContactForces(double dt)
 }
 
 template<int Dim>
+void System<Dim>::prepareDragKicks(double dt)
+{
+    // K and the particle masses are fixed over an advance and the kicks
+    // last dt or dt/2: their relaxation factors once per advance (and per
+    // re-sort) instead of an expm1 per particle and kick. The same
+    // expressions as before, so the results are bitwise unchanged.
+    const Particles<Dim>& p = particles_;
+    const std::size_t n = p.size();
+    for (DragKick* kick : {&fullKick_, &halfKick_})
+    {
+        kick->kickTime = kick == &fullKick_ ? dt : 0.5*dt;
+        kick->relaxed.resize(n);
+        kick->relaxedOverRate.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double rate = p.dragCoefficient[i]*p.inverseMass[i]; // 1 / response time
+            const double relaxed = rate > 0.0 ? -std::expm1(-rate*kick->kickTime) : 0.0;
+            kick->relaxed[i] = relaxed;
+            kick->relaxedOverRate[i] = rate > 0.0 ? relaxed/rate : 0.0;
+        }
+    }
+}
+
+template<int Dim>
 double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces)
 {
     // One pass per step over the particles (memory traffic dominates
@@ -281,18 +305,25 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     const Vector gravity = config_.gravity;
     const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
     const Vector* reference = neighbours_.referencePosition.data();
+    // The relaxation factors of this kick length (prepareDragKicks)
+    const DragKick& kick = kickTime == fullKick_.kickTime ? fullKick_ : halfKick_;
+    if (fluid && (kick.kickTime != kickTime || kick.relaxed.size() != n))
+        throw std::logic_error("kickDrift: drag kicks not prepared for this step");
+    const double* relaxedOf = kick.relaxed.data();
+    const double* relaxedOverRateOf = kick.relaxedOverRate.data();
     double moved2 = 0.0;
     for (std::size_t i = 0; i < n; ++i)
     {
         const double inverseMass = p.inverseMass[i];
         if (fluid && p.dragCoefficient[i] > 0.0)
         {
-            // Exact solution of dv/dt = a + rate (u_f - v) over the kick;
-            // the held external fluid force is added here, not stored.
+            // Exact solution of dv/dt = a + rate (u_f - v) over the kick,
+            // rate = K/m: v += a (1 - exp(-rate t))/rate + (u_f - v)(1 -
+            // exp(-rate t)); the held external fluid force is added here,
+            // not stored.
             const Vector acceleration = (p.force[i] + p.externalForce[i])*inverseMass;
-            const double rate = p.dragCoefficient[i]*inverseMass; // 1 / response time
-            const double relaxed = -std::expm1(-rate*kickTime);
-            const Vector dv = acceleration*(relaxed/rate)
+            const double relaxed = relaxedOf[i];
+            const Vector dv = acceleration*relaxedOverRateOf[i]
                             + (p.fluidVelocity[i] - p.velocity[i])*relaxed;
             p.dragImpulse[i] += (dv - acceleration*kickTime)/inverseMass;
             p.velocity[i] += dv;
@@ -345,6 +376,8 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (particles_.hasFluidForces())
         std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
     if (!listValid_) rebuild();
+    const bool fluid = particles_.hasFluidForces();
+    if (fluid) prepareDragKicks(dt);
     if (!forcesValid_)
     {
         computeForces(0.0); // evaluate only: the history must not advance
@@ -358,7 +391,11 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     for (int s = 0; s < nSubsteps; ++s)
     {
         // The rebuild re-sorts the body forces set by kickDrift with the rest.
-        if (moved2 > rebuildDistance2) rebuild();
+        if (moved2 > rebuildDistance2)
+        {
+            rebuild();
+            if (fluid) prepareDragKicks(dt); // re-sorted
+        }
         addContactForces(dt);
         time_ += dt;
         if (s + 1 < nSubsteps) moved2 = kickDrift(dt, dt, true);

@@ -142,6 +142,15 @@ private:
     double time_ = 0.0;
     double dragTime_ = 0.0;
     std::size_t builds_ = 0;
+    // Drag relaxation over one kick of kickTime, per particle (current
+    // order): 1 - exp(-t K/m) and that over K/m
+    struct DragKick
+    {
+        double kickTime = -1.0;
+        std::vector<double> relaxed;
+        std::vector<double> relaxedOverRate;
+    };
+    DragKick fullKick_, halfKick_;
 
     double skin() const;
     const std::vector<double>& reachRadius() const;
@@ -153,6 +162,8 @@ private:
     // Kick by kickTime, drift by driftTime, optionally reset the forces to
     // the body force; returns the largest squared move since the list build.
     double kickDrift(double kickTime, double driftTime, bool resetForces);
+    // The drag kick factors of substep dt (kicks of dt and dt/2).
+    void prepareDragKicks(double dt);
     void ensureFluidArrays();
     void eraseMarked(const std::vector<char>& remove);
 };
