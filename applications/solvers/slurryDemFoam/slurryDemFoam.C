@@ -26,8 +26,18 @@ Description
 #include "fvOptions.H"
 #include "demCloud.H"
 
+#include <malloc.h>
+
 int main(int argc, char *argv[])
 {
+    // Every fluid step frees and allocates again the same temporary
+    // fields. By default glibc hands the top of the heap back to the kernel
+    // whenever more than 128 KiB is free there, and each hand-back (brk)
+    // flushes the TLBs of all cores: about a quarter of the time loop of
+    // the 4 mm channel on a 2-core VM (tests/benchmarks/profile). Keep up
+    // to 256 MiB of freed heap for reuse instead; results are unchanged.
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+
     argList::addNote
     (
         "Transient solver for the volume-averaged incompressible flow of a"
