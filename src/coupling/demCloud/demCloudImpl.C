@@ -7,6 +7,8 @@
 #include "demSettings.H"
 #include "fvc.H"
 #include "interpolation.H"
+#include "interpolationCellPoint.H"
+#include "polyMeshTetDecomposition.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "emptyPolyPatch.H"
@@ -180,11 +182,87 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
 
 
 template<int Dim>
+Foam::boolList Foam::slurry::demCloudImpl<Dim>::findConvexCells() const
+{
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    const pointField& pts = mesh_.points();
+    boolList convex(mesh_.nCells(), true);
+    forAll(convex, c)
+    {
+        const labelList& cellPts = mesh_.cellPoints()[c];
+        const scalar tol = 1e-8*Foam::cbrt(mesh_.V()[c]);
+        for (const label f : mesh_.cells()[c])
+        {
+            const vector n = (own[f] == c ? 1 : -1)*Sf[f]/mag(Sf[f]);
+            for (const label p : cellPts)
+            {
+                if (((pts[p] - Cf[f]) & n) > tol) convex[c] = false;
+            }
+        }
+    }
+    return convex;
+}
+
+
+template<int Dim>
 Foam::label Foam::slurry::demCloudImpl<Dim>::locate(const point& x, label seed) const
 {
+    // Most grains stay in their cell from one fluid step to the next: in a
+    // convex cell with planar faces, strictly inside every face plane is
+    // inside the cell, which the search's tetrahedra would find too (at a
+    // dozen times the cost)
+    if (seed >= 0 && convexCell_[seed])
+    {
+        const vectorField& Sf = mesh_.faceAreas();
+        const vectorField& Cf = mesh_.faceCentres();
+        const labelList& own = mesh_.faceOwner();
+        bool inside = true;
+        for (const label f : mesh_.cells()[seed])
+        {
+            inside = inside && ((x - Cf[f]) & (own[f] == seed ? Sf[f] : -Sf[f])) < 0;
+        }
+        if (inside) return seed;
+    }
+    // No seed: the octree, not a linear search over all cells
+    if (seed < 0) return search_.findCell(x, -1, true);
     label c = search_.findCell(x, seed, false);
     if (c < 0) c = search_.findCell(x, -1, true);
     return c;
+}
+
+
+template<int Dim>
+Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
+(
+    const interpolation<vector>& UInterp, const point& x, label c
+)
+{
+    // cellPoint as OpenFOAM's cellPointWeight does it (the first of the
+    // cell's tetrahedra that holds the point, the same tolerance, the same
+    // sums: bitwise the same value), with the cell's tetrahedra decomposed
+    // once instead of at every call; any other case goes to OpenFOAM's
+    const auto* cellPoint = dynamic_cast<const interpolationCellPoint<vector>*>(&UInterp);
+    if (!cellPoint) return UInterp.interpolate(x, c);
+    List<tetIndices>& tets = cellTets_[c];
+    if (tets.empty()) tets = polyMeshTetDecomposition::cellTetIndices(mesh_, c);
+    const scalar V = mesh_.cellVolumes()[c];
+    const scalar tol = cellPointWeight::tol;
+    barycentric w;
+    for (const tetIndices& t : tets)
+    {
+        const scalar det = t.tet(mesh_).pointToBarycentric(x, w);
+        if
+        (
+            mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+         && w[0] + w[1] + w[2] < 1 + tol
+        )
+        {
+            return cellPoint->interpolate(w, t);
+        }
+    }
+    return UInterp.interpolate(x, c);  // outside all: OpenFOAM's nearest tet
 }
 
 
@@ -215,7 +293,7 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
     for (std::size_t i = 0; i < system_->size(); ++i)
     {
         const label c = cellOfId_[ids[i]];
-        const vector uf = UInterp->interpolate(toFoamPoint(x[i]), c);
+        const vector uf = interpolateU(UInterp(), toFoamPoint(x[i]), c);
         const vector slipVector(uf - toFoam(v[i]));
         const scalar slip = mag(slipVector);
         const scalar Vp = sphereVolume(r[i]);
@@ -399,6 +477,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     drag_(dragModel::New(couplingDict_)),
     porosity_(porosityModel::New(couplingDict_, mesh_)),
     search_(mesh_),
+    convexCell_(findConvexCells()),
+    cellTets_(mesh_.nCells()),
     zMid_(0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z())),
     nextId_(0),
     nLeft_(0),

@@ -21,6 +21,8 @@ Description
 #include "meshSearch.H"
 #include "foamVtkSeriesWriter.H"
 #include "DynamicList.H"
+#include "tetIndices.H"
+#include "interpolation.H"
 
 #include "slurryDem/system/System.hpp"
 
@@ -77,6 +79,12 @@ class demCloudImpl
     autoPtr<dragModel> drag_;
     autoPtr<porosityModel> porosity_;
     meshSearch search_;
+    //- Cells where a point strictly inside every face plane is inside the
+    //  cell (convex, planar faces): located without the search
+    boolList convexCell_;
+    //- Tetrahedra of the cells the fluid velocity was interpolated in
+    //  (decomposed on first use)
+    List<List<tetIndices>> cellTets_;
 
     //- 2D: the slab's mid-plane z of the particle centres
     scalar zMid_;
@@ -159,9 +167,12 @@ class demCloudImpl
         //  not finite or runs away
         void checkParticleStates(const char* when) const;
         label locate(const point& x, label seed) const;
+        boolList findConvexCells() const;
         void handleParticlesOutsideMesh();
         void reinjectWaiting();
         void setFluidForces();
+        //- Fluid velocity at x in cell c
+        vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
         //- Explicit drag: stop when a particle's slip reversed and grew
         //  over consecutive fluid steps beyond the linear stability limit
         void checkExplicitDrag
