@@ -44,6 +44,19 @@ slurry_case_test(seed_impossible_cv07            seedParticles/impossible -c 0.7
 slurry_case_test(seed_jammed_cv034               seedParticles/impossible -c 0.34 -m "insertion jammed")
 slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)
 
+# Porosity split of one grain over cells (tests/porositySplit): divided is
+# exact against an integration (5e-6 of the grain volume), conservative
+# (1e-12) and continuous (no cell changes faster than 2 pi r^2 per unit
+# displacement) through a corner, along a wall and across a cyclic seam;
+# centreCell jumps by the whole grain and must fail the same check
+add_test(NAME porositySplit_divided_exact_continuous
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m divided)
+add_test(NAME porositySplit_centreCell_jumps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m centreCell)
+set_tests_properties(porositySplit_divided_exact_continuous PROPERTIES LABELS case TIMEOUT 120)
+set_tests_properties(porositySplit_centreCell_jumps PROPERTIES LABELS case TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "path through a corner \\(centreCell[^\n]*largest change of a cell [0-9][0-9][0-9]")
+
 # Fixed bed (frozen grains, porosity 0.43, doubly periodic): dp/L vs Ergun;
 # solid volume conserved by every porosity model, grains straddling cells
 # and periodic boundaries
@@ -107,12 +120,19 @@ endforeach()
 
 # Parallel runs (mpirun -np 2, decomposePar simple along x) against serial:
 # counts exact, positions to 1e-9 m over 30-40 fluid steps (round-off
-# measured 3e-13 to 4e-12 m; a single wrong contact substep moves a grain
-# ~5e-8 m), porosity to 1e-12 of its largest value, contact forces across
-# the processor boundary to 1e-12 (relative), restart in parallel and of the
-# parallel output serially
-slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f 1e-12)
+# measured 1e-12 to 2e-11 m; a single wrong contact substep moves a grain
+# ~5e-8 m); porosity of moving grains to 2e-7 (a grain across a face moved
+# by 1e-9 m changes its cell's porosity by pi a^2 1e-9 m / V_cell = 1.2e-7),
+# of frozen grains to 1e-12 (round-off); contact forces across the processor
+# boundary to 1e-12 (relative) after one fluid step, 1e-9 after four; restart in parallel and of the parallel
+# output serially
+slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f 2e-7)
 slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divided -f 1e-12)
 slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
+# The reference study's driver (tutorials/study/Allrun): two tiny cases in a
+# temporary copy; CSV columns and rows, plots, REPORT.md sections, resume
+# (finished cases kept), a failing case recorded without stopping the other
+slurry_case_test(study_driver_smoke study/run)
+set_tests_properties(study_driver_smoke PROPERTIES LABELS "case;tutorial")

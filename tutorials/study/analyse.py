@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Plots and REPORT.md of the study from its CSV (run by study.py; also
-    analyse.py study.csv outDir [mode]
+    analyse.py study.csv outDir [mode [workDir]]
 by hand). Every figure and number of the report is computed here from the
 CSV and the tutorials' dictionaries; nothing is typed in."""
 import csv
@@ -8,6 +8,7 @@ import math
 import os
 import re
 import sys
+import time
 
 import numpy as np
 
@@ -15,6 +16,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
@@ -34,7 +36,7 @@ def load(path):
             for k in list(r):
                 v = r[k]
                 if k in ("name", "group", "kind", "lubrication", "status", "outcome", "flows",
-                         "clogged", "seeding", "error"):
+                         "clogged", "seeding", "solver_build", "started_utc", "error"):
                     continue
                 try:
                     r[k] = float(v) if v != "" else math.nan
@@ -110,11 +112,51 @@ def pct(v):
 
 # ---------------------------------------------------------------- figures
 
-def fig_velocity_vs_cv(rows, out):
+def width_panels(rows, height):
+    """One panel per channel width: (widths, figure, axes)"""
     Ws = widths(rows)
+    n = max(len(Ws), 1)
+    fig, axes = plt.subplots(1, n, figsize=(6.2 * n, height), squeeze=False)
+    return Ws, fig, axes[0]
+
+
+def legend(ax, **kw):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+
+
+def plain_ticks(axis, ticks):
+    """Ticks at the swept values, written plainly, on a log axis"""
+    axis.set_major_locator(matplotlib.ticker.FixedLocator(ticks))
+    axis.set_major_formatter(matplotlib.ticker.FixedFormatter([f"{v:g}" for v in ticks]))
+    axis.set_minor_locator(matplotlib.ticker.NullLocator())
+
+
+def log_axes(ax, xlabel, ylabel, title, logy=True):
+    ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
+    if xlabel.startswith("cv"):
+        plain_ticks(ax.xaxis, CV_GRID)
+        ax.set_xlim(0.085, 0.58)
+    elif xlabel.startswith("pressure"):
+        plain_ticks(ax.xaxis, DP_GRID)
+        ax.set_xlim(70, 7000)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+
+def fig_velocity_vs_cv(rows, out):
     fits = {}
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.8), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.8)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
         dps = values(rs, "dp_Pa")
         for dp, c in zip(dps, colours(len(dps))):
@@ -130,20 +172,21 @@ def fig_velocity_vs_cv(rows, out):
                     xx = np.linspace(min(cv), max(cv), 20)
                     ax.plot(xx, f[0] * xx**f[1], ls, color=c, lw=1)
                 ax.plot(cv, v, mk, color=c, mfc=c if mk == "o" else "none", label=lab)
-        if not rs:
-            no_data(ax)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("cv (slab convention)")
-        ax.set_ylabel("mean velocity [m/s]")
-        ax.set_title(f"W = {W:g} mm: sand (filled) and fluid (open), power-law fits")
         if rs:
-            ax.legend(fontsize=6.5, ncol=2)
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "velocity_vs_cv.png"), dpi=110)
-    plt.close(fig)
+            legend(ax, fontsize=6.5, ncol=2)
+        else:
+            no_data(ax)
+        log_axes(ax, "cv (slab convention)", "mean velocity [m/s]",
+                 f"W = {W:g} mm: sand (filled) and fluid (open), power-law fits")
+    save(fig, out, "velocity_vs_cv.png")
     return fits
+
+
+def by_cv(rs):
+    """(cv, colour, rows sorted by dp) for each cv of rs"""
+    cvs = values(rs, "cv")
+    return [(cv, c, sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"]))
+            for cv, c in zip(cvs, colours(len(cvs)))]
 
 
 def poiseuille_2cell(W_mm, dp):
@@ -153,54 +196,36 @@ def poiseuille_2cell(W_mm, dp):
 
 
 def fig_velocity_vs_dp(rows, out):
-    Ws = widths(rows)
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.8), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.8)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
-        cvs = values(rs, "cv")
-        for cv, c in zip(cvs, colours(len(cvs))):
-            sel = sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"])
+        for cv, c, sel in by_cv(rs):
             dp = [r["dp_Pa"] for r in sel]
             ax.plot(dp, [r["sand_velocity"] for r in sel], "o-", color=c, label=f"cv {cv:g} sand")
             ax.plot(dp, [r["fluid_velocity"] for r in sel], "s--", color=c, mfc="none", label=f"cv {cv:g} fluid")
         if rs:
             xx = np.array([min(values(rs, "dp_Pa")), max(values(rs, "dp_Pa"))])
             ax.plot(xx, poiseuille_2cell(W, xx), "k:", lw=1, label="clear water, 2-cell mesh")
-            ax.legend(fontsize=6.5, ncol=2)
+            legend(ax, fontsize=6.5, ncol=2)
         else:
             no_data(ax)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("pressure difference over 0.5 m [Pa]")
-        ax.set_ylabel("mean velocity [m/s]")
-        ax.set_title(f"W = {W:g} mm: velocities against pressure")
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "velocity_vs_dp.png"), dpi=110)
-    plt.close(fig)
+        log_axes(ax, "pressure difference over 0.5 m [Pa]", "mean velocity [m/s]",
+                 f"W = {W:g} mm: velocities against pressure")
+    save(fig, out, "velocity_vs_dp.png")
 
 
 def fig_ratio_vs_dp(rows, out):
-    Ws = widths(rows)
-    fig, axes = plt.subplots(1, max(len(Ws), 1), figsize=(6.2 * max(len(Ws), 1), 4.4), squeeze=False)
-    for ax, W in zip(axes[0], Ws):
+    Ws, fig, axes = width_panels(rows, 4.4)
+    for ax, W in zip(axes, Ws):
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
-        cvs = values(rs, "cv")
-        for cv, c in zip(cvs, colours(len(cvs))):
-            sel = sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"])
+        for cv, c, sel in by_cv(rs):
             ax.plot([r["dp_Pa"] for r in sel], [r["ratio"] for r in sel], "o-", color=c, label=f"cv {cv:g}")
         if rs:
-            ax.legend(fontsize=7)
+            legend(ax, fontsize=7)
         else:
             no_data(ax)
-        ax.set_xscale("log")
-        ax.set_xlabel("pressure difference over 0.5 m [Pa]")
-        ax.set_ylabel("sand / fluid velocity")
-        ax.set_title(f"W = {W:g} mm")
-        ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "ratio_vs_dp.png"), dpi=110)
-    plt.close(fig)
+        log_axes(ax, "pressure difference over 0.5 m [Pa]", "sand / fluid velocity", f"W = {W:g} mm", logy=False)
+    save(fig, out, "ratio_vs_dp.png")
 
 
 def powerlaw_indices(rows):
@@ -242,14 +267,12 @@ def fig_powerlaw(kn, out):
         ax.set_xlabel("cv")
         ax.grid(True, alpha=0.3)
         if kn:
-            ax.legend(fontsize=7)
+            legend(ax, fontsize=7)
         else:
             no_data(ax, "fewer than 3 flowing pressures per cv")
     axes[0].set_title("tau_w = K' (6V/W)^n': consistency K'")
     axes[1].set_title("flow behaviour index n'")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "powerlaw_K_n.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "powerlaw_K_n.png")
 
 
 def clog_limits(rows):
@@ -274,15 +297,14 @@ def clog_limits(rows):
                 lo = c
             else:
                 break
-        hi = next((c for c, v in zip(cvs, p) if lo is not None and c > lo and v == 1.0), None)
-        if lo is None:
-            hi = next((c for c, v in zip(cvs, p) if v == 1.0), None)
+        hi = next((c for c, v in zip(cvs, p) if (lo is None or c > lo) and v == 1.0), None)
+        first = next((c for c, v in zip(cvs, p) if (lo is None or c > lo) and v > 0), None)
         c50 = None
         for (c0, p0), (c1, p1) in zip(zip(cvs, p), zip(cvs[1:], p[1:])):
             if p0 < 0.5 <= p1:
                 c50 = c0 + (0.5 - p0) / (p1 - p0) * (c1 - c0)
                 break
-        out[W] = dict(cvs=cvs, p=p, n=n, lo=lo, hi=hi, c50=c50, flow_all=flow_all,
+        out[W] = dict(cvs=cvs, p=p, n=n, lo=lo, hi=hi, first=first, c50=c50, flow_all=flow_all,
                       seeds=max(n) if n else 0)
     return out
 
@@ -296,8 +318,8 @@ def fig_clog(rows, limits, out):
         if not L or not L["cvs"]:
             continue
         ax.plot(L["cvs"], L["p"], "o-", color=c, label=f"W {W:g} mm (n seeds per point: {min(L['n'])}-{max(L['n'])})")
-        if L["lo"] is not None and L["hi"] is not None:
-            ax.axvspan(L["lo"], L["hi"], color=c, alpha=0.12)
+        if L["lo"] is not None and L["first"] is not None:
+            ax.axvspan(L["lo"], L["first"], color=c, alpha=0.12)
         if L["c50"] is not None:
             ax.axvline(L["c50"], color=c, ls="--", lw=1)
         if W in REFERENCE_LIMIT:
@@ -306,12 +328,12 @@ def fig_clog(rows, limits, out):
     ax.set_xlabel("cv")
     ax.set_ylabel(f"clog probability at {DP_LIMIT} Pa")
     ax.set_ylim(-0.05, 1.05)
-    ax.set_title("clogged fraction of seeds; band: last all-flowing to first all-clogged cv")
+    ax.set_title("clogged fraction of seeds; band: last all-flowing to first clogging cv", fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    legend(ax, fontsize=7)
     ax = axes[1]
     marks = {"steady": ("o", "tab:green"), "accelerating": ("^", "tab:olive"), "unsettled": ("D", "tab:olive"),
-             "slowing": ("v", "tab:orange"), "clogged": ("x", "tab:red")}
+             "slowing": ("v", "tab:orange"), "intermittent": ("P", "tab:purple"), "clogged": ("x", "tab:red")}
     seen = set()
     for i, W in enumerate(Ws):
         for r in base_rows(rows, W):
@@ -327,17 +349,19 @@ def fig_clog(rows, limits, out):
                     label=lab, ms=7)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain_ticks(ax.xaxis, CV_GRID)
+    plain_ticks(ax.yaxis, DP_GRID)
+    ax.set_xlim(0.085, 0.58)
+    ax.set_ylim(70, 7000)
     ax.set_xlabel("cv")
     ax.set_ylabel("dp [Pa]")
     ax.set_title("seed 1 outcome (upper marks W 4 mm, lower W 2 mm)")
     ax.grid(True, which="both", alpha=0.3)
     if seen:
-        ax.legend(fontsize=7)
+        legend(ax, fontsize=7)
     else:
         no_data(ax, "no cases")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "clog_limit.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "clog_limit.png")
 
 
 def lubrication_pairs(rows):
@@ -374,14 +398,12 @@ def fig_lubrication(pairs, out):
             ax.set_yscale("symlog", linthresh=1e-6)
         ax.grid(True, axis="y", alpha=0.3)
     if pairs:
-        axes[0].legend(fontsize=7)
+        legend(axes[0], fontsize=7)
     else:
         for ax in axes:
             no_data(ax, "no on/off pairs")
     fig.suptitle("lubrication on vs off (C: clogged)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "lubrication.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "lubrication.png")
 
 
 def full_pairs(rows):
@@ -393,6 +415,52 @@ def full_pairs(rows):
              and r["dp_Pa"] == f["dp_Pa"] and r["cv"] == f["cv"] and r["seed"] == f["seed"]]
         out.append((f, p[0] if p else None))
     return out
+
+
+def read_series(work, name):
+    """time, sand, fluid of a case's channelStats.dat (None if absent)"""
+    if not work:
+        return None
+    path = os.path.join(work, "cases", name, "postProcessing", "channelStats", "0", "channelStats.dat")
+    if not os.path.isfile(path):
+        return None
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+    if not rows:
+        return None
+    a = np.array([[float(v) for v in r[:3]] for r in rows])
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def fig_full(fulls, work, out):
+    """Time series of each full channel beside its periodic segment"""
+    n = max(len(fulls), 1)
+    fig, axes = plt.subplots(1, n, figsize=(6.2 * n, 4.2), squeeze=False)
+    drawn = False
+    for ax, (f, p) in zip(axes[0], fulls):
+        for r, ls, lab in ((f, "-", "full 0.5 m (0.1-0.4 m window)"), (p, "--", "20 mm segment")):
+            s = read_series(work, r["name"]) if r is not None else None
+            if s is None:
+                continue
+            ax.plot(s[0], s[1], ls, color="tab:brown", label=f"sand, {lab}")
+            ax.plot(s[0], s[2], ls, color="tab:blue", label=f"fluid, {lab}")
+            drawn = True
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("mean velocity [m/s]")
+        ax.set_title(f"W {f['W_mm']:g} mm, {f['dp_Pa']:g} Pa, cv {f['cv']:g}")
+        ax.grid(True, alpha=0.3)
+        legend(ax, fontsize=7)
+    if not drawn:
+        no_data(axes[0][0], "no full-channel time series")
+    save(fig, out, "full_vs_periodic.png")
+    return drawn
+
+
+def invocations(work):
+    path = os.path.join(work, "invocations.csv") if work else ""
+    if not os.path.isfile(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
 
 
 # ---------------------------------------------------------------- parameters
@@ -423,7 +491,7 @@ def tutorial_parameters():
 
 # ---------------------------------------------------------------- report
 
-def report(rows, out, mode, csv_path):
+def report(rows, out, mode, csv_path, work=None):
     global MU
     par = tutorial_parameters()
     try:
@@ -442,6 +510,7 @@ def report(rows, out, mode, csv_path):
     pairs = lubrication_pairs(rows)
     fig_lubrication(pairs, plots)
     fulls = full_pairs(rows)
+    full_plot = bool(fulls) and fig_full(fulls, work, plots)
     drop = os.path.join(out, "plots", "dropTest.png")
 
     ok = [r for r in rows if r["ok"]]
@@ -462,6 +531,16 @@ def report(rows, out, mode, csv_path):
       + (", ".join(sorted({r['status'] for r in bad})) if bad else "none") + f"); solver CPU {cpu / 60:.0f} min,"
       f" sum of case wall times {wall / 60:.0f} min; load average at case starts "
       + (f"{min(loads):.1f}-{max(loads):.1f} (median {np.median(loads):.1f})" if loads else "n/a") + ".")
+    builds = {}
+    for r in rows:
+        builds[r.get("solver_build", "")] = builds.get(r.get("solver_build", ""), 0) + 1
+    w("Solver build (hash of slurryDemFoam and libslurryCoupling.so, column `solver_build`): "
+      + ", ".join(f"`{b or 'unknown'}` ({n} cases)" for b, n in sorted(builds.items()))
+      + ("." if len(builds) <= 1 else "; **mixed builds**: rerun with `-rerun-other-builds` for one."))
+    for b in sorted(builds):
+        src = os.path.join(work or "", f"build-{b}", "SOURCE")
+        if b and os.path.isfile(src):
+            w(f"Build `{b}`: {open(src).read().strip()}.")
     w("Data: [`" + os.path.basename(csv_path) + "`](" + os.path.basename(csv_path) + ") (one row per case).")
     if mode != "full":
         w("")
@@ -509,8 +588,8 @@ def report(rows, out, mode, csv_path):
     else:
         w("- No flowing case: nothing to compare.")
     w("")
-    w("| W mm | dp Pa | sand slope (R2, points) | fluid slope (R2, points) | sand - fluid |")
-    w("| --- | --- | --- | --- | --- |")
+    w("| W mm | dp Pa | sand slope (R2, points) | fluid slope (R2, points) | sand - fluid | sand slope cv <= 0.18 / >= 0.28 |")
+    w("| --- | --- | --- | --- | --- | --- |")
     slopes = {"sand_velocity": {}, "fluid_velocity": {}}
     for (W, dp, key), (f, npts) in sorted(fits.items()):
         if f and npts >= 3:
@@ -521,7 +600,12 @@ def report(rows, out, mode, csv_path):
             ff, nf = fits.get((W, dp, "fluid_velocity"), (None, 0))
             cell = lambda f, n: f"{f[1]:.2f} ({f[2]:.2f}, {n})" if f else f"- ({n})"
             diff = f"{fs[1] - ff[1]:+.2f}" if fs and ff else "-"
-            w(f"| {W:g} | {dp:g} | {cell(fs, ns)} | {cell(ff, nf)} | {diff} |")
+            pieces = []
+            for part in (lambda c: c <= 0.18 + 1e-9, lambda c: c >= 0.28 - 1e-9):
+                sel = [r for r in base_rows(rows, W) if r["flowing"] and r["dp_Pa"] == dp and part(r["cv"])]
+                f2 = fit_power([r["cv"] for r in sel], [r["sand_velocity"] for r in sel])
+                pieces.append(f"{f2[1]:.2f} ({len(sel)})" if f2 else f"- ({len(sel)})")
+            w(f"| {W:g} | {dp:g} | {cell(fs, ns)} | {cell(ff, nf)} | {diff} | {' / '.join(pieces)} |")
     w("")
     allslopes = [v for d in slopes.values() for v in d.values()]
     if allslopes:
@@ -534,12 +618,23 @@ def report(rows, out, mode, csv_path):
         r2 = [f[2] for (f, n) in fits.values() if f and n >= 3]
         neg = all(v < 0 for v in allslopes)
         spread = np.std(allslopes)
-        verdict = ("**agrees**" if (len(slower) == len(flowing) and neg and spread < 0.35 * abs(np.mean(allslopes)))
+        pair_diff = [abs(slopes["sand_velocity"][k] - slopes["fluid_velocity"][k])
+                     for k in slopes["sand_velocity"] if k in slopes["fluid_velocity"]]
+        parallel = bool(pair_diff) and max(pair_diff) < 0.2
+        power = min(r2) >= 0.95
+        verdict = ("**agrees**" if len(slower) == len(flowing) and neg and parallel and power
                    else "**partly**" if len(slower) == len(flowing) and neg else "**differs**")
-        w(f"- Verdict: {verdict}. Every fitted slope negative: {'yes' if neg else 'no'}; spread of all slopes "
-          f"(std) {spread:.2f} around {np.mean(allslopes):.2f}; R2 of the power laws {min(r2):.2f}-{max(r2):.2f}. "
+        w(f"- Verdict: {verdict}. Sand slower everywhere: {'yes' if len(slower) == len(flowing) else 'no'}; "
+          f"every fitted slope negative: {'yes' if neg else 'no'}; sand and fluid slopes within 0.2 of each other "
+          f"(parallel) at every pressure: {'yes' if parallel else 'no'} (largest difference "
+          f"{max(pair_diff) if pair_diff else math.nan:.2f}); single power laws (R2 >= 0.95): "
+          f"{'yes' if power else 'no'} (R2 {min(r2):.2f}-{max(r2):.2f}); spread of all slopes (std) {spread:.2f} "
+          f"around {np.mean(allslopes):.2f}. "
           "Parallel lines in log-log = similar slopes across pressures and between phases; the table gives the "
           "difference. The reference gives no slope values to compare numbers with.")
+        w("- Why a knee can appear: with two cells across, a uniformly spread sand gives cells of porosity about "
+          "1 - cv, and the drag closure (Gidaspow's switch, as in the reference) changes from Wen-Yu to Ergun at "
+          "porosity 0.8, i.e. cv 0.2, between the grid's 0.18 and 0.28: the last column fits the two sides apart.")
     else:
         w("- Verdict: not enough flowing concentrations per pressure (>= 3) to fit power laws.")
     w("")
@@ -592,13 +687,13 @@ def report(rows, out, mode, csv_path):
     w("")
     w("![clog limit](plots/clog_limit.png)")
     w("")
-    w(f"| W mm | W/d | reference | ours: last cv where every seed flows | first cv where every seed clogs | 50 % clog point | seeds per cv | clog probability by cv ({DP_LIMIT} Pa) |")
-    w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    w(f"| W mm | W/d | reference | ours: largest cv where every seed flows (and every lower one) | next cv: first clog | first cv where every seed clogs | 50 % clog point | seeds per cv | clog probability by cv ({DP_LIMIT} Pa, seeds) |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     d_mm = float(par["diameter"]) * 1e3 if par["diameter"] != "?" else 0.6
     for W in Ws:
         Lm = limits[W]
         probs = ", ".join(f"{c:g}: {p:.2f} ({n})" for c, p, n in zip(Lm["cvs"], Lm["p"], Lm["n"]))
-        w(f"| {W:g} | {W / d_mm:.1f} | {REFERENCE_LIMIT.get(W, 'n/a')} | {fmt(Lm['lo'])} | {fmt(Lm['hi'])} | "
+        w(f"| {W:g} | {W / d_mm:.1f} | {REFERENCE_LIMIT.get(W, 'n/a')} | {fmt(Lm['lo'])} | {fmt(Lm['first'])} | {fmt(Lm['hi'])} | "
           f"{fmt(Lm['c50'])} | {min(Lm['n']) if Lm['n'] else 0}-{Lm['seeds']} | {probs} |")
     w("")
     for W in Ws:
@@ -619,14 +714,20 @@ def report(rows, out, mode, csv_path):
         Lm, ref = limits[W], REFERENCE_LIMIT.get(W)
         if ref is None:
             continue
-        est = Lm["c50"] if Lm["c50"] is not None else Lm["lo"]
-        if est is None:
-            w(f"- W {W:g} mm: no flowing cv at {DP_LIMIT} Pa; the reference's {ref} is not reproduced.")
+        if Lm["lo"] is None:
+            w(f"- W {W:g} mm: no cv flows in every seed at {DP_LIMIT} Pa; the reference's {ref} is not reproduced "
+              "(**differs**).")
             continue
-        inside = Lm["lo"] is not None and Lm["hi"] is not None and Lm["lo"] - 1e-9 <= ref <= Lm["hi"] + 1e-9
-        w(f"- W {W:g} mm: ours {fmt(est)} against {ref} ({pct(est / ref - 1)}); the reference value "
-          + ("lies inside" if inside else "lies outside") + " our transition band "
-          f"[{fmt(Lm['lo'])}, {fmt(Lm['hi'])}]. Verdict: **{'agrees' if inside else 'differs'}**.")
+        upper = Lm["first"]
+        c50 = (f"50 % clog probability at cv {Lm['c50']:.3f}" if Lm["c50"] is not None else
+               f"the clog probability stays below 1/2 up to the largest cv tested ({max(Lm['cvs']):g}: "
+               f"{Lm['p'][-1]:.2f})")
+        inside = Lm["lo"] - 1e-9 <= ref <= (upper if upper is not None else math.inf) + 1e-9
+        w(f"- W {W:g} mm: every seed flows up to cv {Lm['lo']:g} (the reference: {ref}, {pct(Lm['lo'] / ref - 1)})"
+          + (f"; the first clog at cv {upper:g}" if upper is not None else "; no clog up to the largest cv tested")
+          + f"; {c50}. Verdict: **{'agrees' if inside else 'differs'}**"
+          + ("" if inside else f" (the reference's limit is outside our transition [{Lm['lo']:g}, "
+             f"{fmt(upper)}])") + ".")
     w(f"- A periodic segment is {SEGMENT * 1e3:g} mm of the {REF_LENGTH * 1e3:g} mm channel: if arches form "
       f"independently, a full channel clogs with probability 1 - (1 - p)^{REF_LENGTH / SEGMENT:g} within the same "
       "time, so the segments' limit is an upper bound for the full channel's (see the full-channel check below).")
@@ -741,6 +842,9 @@ def report(rows, out, mode, csv_path):
                     if p is not None and f["ok"] and p["ok"] and p["sand_velocity"] > 0 else "-")
             w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} |")
         w("")
+        if full_plot:
+            w("![full vs periodic](plots/full_vs_periodic.png)")
+            w("")
         w("The full channel is measured in its 0.1-0.4 m window (tutorial channelStats), the segment over its "
           "whole length; the full channel runs with fixed inlet/outlet pressures and re-injected sand.")
     else:
@@ -760,14 +864,63 @@ def report(rows, out, mode, csv_path):
         rate = [r["cpu_s"] / r["sim_time_s"] for r in rs if math.isfinite(r["cpu_s"]) and r["sim_time_s"] > 0]
         w(f"| {k} | {W:g} | {len(rs)} | {sum(c) / 60:.1f} | {np.mean(rate) if rate else math.nan:.1f} |")
     w("")
+    inv = invocations(work)
+    if inv:
+        wall_inv = sum(float(i["wall_s"]) for i in inv)
+        lo = min(float(i["load_start"]) for i in inv)
+        hi = max(max(float(i["load_start"]), float(i["load_end"])) for i in inv)
+        w(f"Wall time of the sweep: {wall_inv / 60:.0f} min over {len(inv)} invocation(s) of `Allrun` "
+          f"({', '.join(i['jobs'] + ' jobs' for i in inv)} on {inv[-1]['nproc']} cores; load average "
+          f"{lo:.1f}-{hi:.1f} at their starts and ends: the machine was shared, so this is pessimistic).")
+    import calendar
+    spans = []
+    for r in rows:
+        s = r.get("started_utc") or ""
+        if s and math.isfinite(r["wall_s"]):
+            t0 = calendar.timegm(time.strptime(s, "%Y-%m-%dT%H:%M:%SZ"))
+            spans.append((t0, t0 + r["wall_s"]))
+    if spans:
+        first, last = min(a for a, _ in spans), max(b for _, b in spans)
+        w(f"First case start to last case end: {(last - first) / 60:.0f} min "
+          f"({time.strftime('%H:%M', time.gmtime(first))}-{time.strftime('%H:%M', time.gmtime(last))} UTC, "
+          f"{len(spans)} of {len(rows)} cases timestamped), including the driver's restarts.")
+    nproc = int(inv[-1]["nproc"]) if inv else (os.cpu_count() or 1)
+    w(f"Solver CPU {cpu / 60:.0f} min in all: on {nproc} free cores that is about {cpu / 60 / nproc:.0f} min of "
+      "wall time (the cases are independent single-core runs; the pool keeps every core busy until the "
+      "clog-limit search waits for its previous level).")
+    w("")
     w("## Known limits of these figures")
     w("")
-    w("- The fluid step is not converged (README, \"known problem\"): on the 4 mm segment a fluid step of 2.4e-4 s "
-      "gave +25 % and 6e-5 s a near stop against the default 1.2e-4 s used here. Every velocity above carries that "
-      "doubt until it is resolved; the study takes its settings from the tutorials so a fix applies on a rerun.")
+    w("- Fluid step: README listed the dependence of the 4 mm segment's velocities on the fluid step as a known "
+      "problem (a fluid step of 2.4e-4 s gave +25 %, 6e-5 s a near stop, against the default 1.2e-4 s used here) "
+      "while this study was set up; check README for its current state and the build line above for the solver "
+      "these figures come from. The study takes every setting from the tutorials, so a fix applies on a rerun "
+      "(`-rerun-other-builds`).")
     w("- Two cells across overestimate the fluid velocity by about 56 % and the sand by about 11 % against 8 cells "
       "(tests/benchmarks/pareto); the reference used two cells, so the comparison is like for like, not converged.")
-    w("- Seed-to-seed noise of a segment's velocity is 3-4 % (pareto); one seed per grid point.")
+    groups = {}
+    for r in rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            groups.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r)
+    multi = {k: v for k, v in groups.items() if len(v) >= 2}
+    if multi:
+        w("- Seed-to-seed spread, measured where several seeds flowed (the grid has one seed per point):")
+        w("")
+        w("  | W mm | dp Pa | cv | flowing seeds | sand mean (min-max) m/s | fluid mean (min-max) m/s | ratio (min-max) |")
+        w("  | --- | --- | --- | --- | --- | --- | --- |")
+        spreads = []
+        for (W, dp, cv), v in sorted(multi.items()):
+            s = [r["sand_velocity"] for r in v]
+            f = [r["fluid_velocity"] for r in v]
+            q = [r["ratio"] for r in v]
+            spreads.append((max(s) - min(s)) / np.mean(s))
+            w(f"  | {W:g} | {dp:g} | {cv:g} | {len(v)} | {np.mean(s):.3f} ({min(s):.3f}-{max(s):.3f}) | "
+              f"{np.mean(f):.3f} ({min(f):.3f}-{max(f):.3f}) | {min(q):.3f}-{max(q):.3f} |")
+        w("")
+        w(f"  The sand velocity's range between seeds is {100 * min(spreads):.0f}-{100 * max(spreads):.0f} % of its "
+          "mean: single-seed differences smaller than that are not resolved.")
+    else:
+        w("- One seed per grid point; the seed-to-seed noise of a segment's velocity was 3-4 % in tests/benchmarks/pareto.")
     if bad:
         w("- Cases without a result: " + "; ".join(f"{r['name']} ({r['status']}: {r['error'][:150]})" for r in bad))
     w("")
@@ -780,8 +933,9 @@ def main(argv):
         sys.exit(__doc__)
     csv_path, out = argv[1], argv[2]
     mode = argv[3] if len(argv) > 3 else "full"
+    work = argv[4] if len(argv) > 4 else None
     rows = load(csv_path)
-    report(rows, out, mode, csv_path)
+    report(rows, out, mode, csv_path, work)
     print(f"analyse: {len(rows)} cases -> {out}/REPORT.md, {out}/plots/*.png")
     return 0
 

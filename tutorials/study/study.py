@@ -63,7 +63,7 @@ CSV_COLUMNS = [
     "sand_velocity", "fluid_velocity", "ratio", "sand_std", "fluid_std", "drift_sand",
     "cv_measured", "area_fraction", "n_particles", "coordination_pp", "coordination_pw",
     "granular_temperature", "fluctuation_energy_J", "sim_time_s", "avg_from_s",
-    "cpu_s", "wall_s", "load_start", "load_end", "seeding", "error"]
+    "cpu_s", "wall_s", "started_utc", "load_start", "load_end", "seeding", "solver_build", "error"]
 
 
 def fmt_cv(cv):
@@ -346,32 +346,101 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
     res.update(granular_temperature=T, fluctuation_energy_J=E)
     # outcome: clogged (channelStats' clog, or the sand at rest against a
     # moving fluid from the start, when the clog detector has no reference)
-    jammed = Runner.jammed(base)
-    if t_clog is not None or jammed:
-        outcome = "clogged"
-        if t_clog is None:
-            res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < 0.02 * np.maximum(rows[:, 2], 1e-30))])
-    elif t_steady is not None:
-        outcome = "steady"
-    elif drift < -0.05:
-        outcome = "slowing"
-    elif drift > 0.05:
-        outcome = "accelerating"
-    else:
-        outcome = "unsettled"
-    res["outcome"] = outcome
-    res["clogged"] = outcome == "clogged"
-    res["flows"] = outcome in ("steady", "accelerating", "unsettled")
+    if t_clog is None and Runner.jammed(base):
+        res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < JAM_RATIO * np.maximum(rows[:, 2], 1e-30))])
+        res["jammed"] = True
+    res.update(classify(res))
     res["status"] = "ok" if solver_ok else "failed"
     res["error"] = solver_error
     return res
 
 
+# ---------------------------------------------------------------- the build
+
+def build_source(exe, lib):
+    """One line: the tree's commit and whether its sources differed from it,
+    and the binaries' modification times (the report states it)"""
+    def git(*args):
+        r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True, text=True)
+        return r.stdout.strip() if r.returncode == 0 else ""
+    head = git("log", "-1", "--format=%h (%ad)", "--date=format:%Y-%m-%d %H:%M")
+    dirty = git("status", "--porcelain", "--", "src", "applications")
+    stamp = lambda f: time.strftime("%H:%M:%S UTC", time.gmtime(os.path.getmtime(f)))
+    return (f"tree at commit {head or 'unknown'}"
+            + (" with uncommitted changes in src/ or applications/" if dirty else "")
+            + f"; slurryDemFoam built {stamp(exe)}, libslurryCoupling.so {stamp(lib)}")
+
+
+def snapshot_build(work):
+    """Copy slurryDemFoam and libslurryCoupling.so into work/build-<hash>
+    and run every case of this invocation with that copy: a rebuild of the
+    tree during a sweep (the linker rewrites the library in place) would
+    otherwise crash the running solvers or mix versions. Returns (env,
+    short hash); the hash goes into the CSV (column solver_build)."""
+    import hashlib
+    exe = shutil.which("slurryDemFoam")
+    lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libslurryCoupling.so")
+    if not exe or not os.path.isfile(lib):
+        sys.exit("study: slurryDemFoam or libslurryCoupling.so not found: build first (./Allwmake)")
+    h = hashlib.sha1()
+    for f in (exe, lib):
+        with open(f, "rb") as fh:
+            h.update(fh.read())
+    tag = h.hexdigest()[:10]
+    d = os.path.join(work, f"build-{tag}")
+    if not os.path.isdir(d):
+        tmp = d + ".tmp"
+        shutil.rmtree(tmp, ignore_errors=True)
+        os.makedirs(os.path.join(tmp, "bin"))
+        os.makedirs(os.path.join(tmp, "lib"))
+        shutil.copy2(exe, os.path.join(tmp, "bin"))
+        shutil.copy2(lib, os.path.join(tmp, "lib"))
+        with open(os.path.join(tmp, "SOURCE"), "w") as f:
+            f.write(build_source(exe, lib) + "\n")
+        os.replace(tmp, d)
+    env = dict(os.environ)
+    env["PATH"] = os.path.join(d, "bin") + os.pathsep + env["PATH"]
+    env["LD_LIBRARY_PATH"] = os.path.join(d, "lib") + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    return env, tag
+
+
+def classify(res):
+    """Outcome of a finished run from its measurements:
+      clogged       channelStats' clog, or the sand at rest from the start
+      steady        channelStats' steady state
+      intermittent  no steady state, the sand velocity fluctuating by more
+                    than 10 % (std/mean over the averaging window)
+      slowing, accelerating  no steady state, the sand drifting by more
+                    than 5 % across the averaging window
+      unsettled     none of these (still within 5 %, not yet steady)
+    flows = flows at constant velocity, the reference's criterion: steady,
+    accelerating (spinning up at endTime) or unsettled."""
+    def num(k):
+        v = res.get(k)
+        return float(v) if isinstance(v, (int, float)) else math.nan
+    if math.isfinite(num("time_to_clog_s")) or res.get("jammed"):
+        outcome = "clogged"
+    elif math.isfinite(num("steady_time_s")):
+        outcome = "steady"
+    elif abs(num("sand_std")) > 0.1 * abs(num("sand_velocity")):
+        outcome = "intermittent"
+    elif num("drift_sand") < -0.05:
+        outcome = "slowing"
+    elif num("drift_sand") > 0.05:
+        outcome = "accelerating"
+    else:
+        outcome = "unsettled"
+    return dict(outcome=outcome, clogged=outcome == "clogged",
+                flows=outcome in ("steady", "accelerating", "unsettled"))
+
+
 # ---------------------------------------------------------------- one case
 
 class Runner:
-    def __init__(self, work, retry_failed, nice):
+    def __init__(self, work, retry_failed, nice, env=None, build="", rerun_other_builds=False):
         self.work = work
+        self.rerun_other_builds = rerun_other_builds
+        self.env, self.build = env, build
         self.retry_failed = retry_failed
         self.nice = nice
         self.progress = {}     # name -> simulated time reached
@@ -391,6 +460,8 @@ class Runner:
             return None
         if res.get("status") != "ok" and self.retry_failed:
             return None
+        if self.rerun_other_builds and res.get("solver_build") != self.build:
+            return None
         return res
 
     def run(self, s):
@@ -403,6 +474,7 @@ class Runner:
             shutil.rmtree(d)
         os.makedirs(d)
         start = time.time()
+        started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(start))
         loads = [os.getloadavg()[0], math.nan]
         seeding = ""
         try:
@@ -418,6 +490,8 @@ class Runner:
                        load_start=loads[0], load_end=loads[1],
                        cpu_s=cpu_seconds(os.path.join(d, "log.slurryDemFoam")))
         self.compress_log(d)
+        res["solver_build"] = self.build
+        res["started_utc"] = started
         res["complete"] = True
         tmp = os.path.join(d, "result.json.tmp")
         with open(tmp, "w") as f:
@@ -431,7 +505,8 @@ class Runner:
         """slurryDemFoam; STOP after the steady state (+AFTER_STEADY s)"""
         log = open(os.path.join(d, "log.slurryDemFoam"), "w")
         pre = ["nice", "-n", str(self.nice)] if self.nice else []
-        proc = subprocess.Popen(pre + ["slurryDemFoam"], cwd=d, stdout=log, stderr=subprocess.STDOUT)
+        proc = subprocess.Popen(pre + ["slurryDemFoam"], cwd=d, stdout=log, stderr=subprocess.STDOUT,
+                                env=self.env)
         base = os.path.join(d, "postProcessing", "channelStats", "0")
         stopped = False
         while proc.poll() is None:
@@ -505,11 +580,16 @@ class LimitSearch:
                 return None
             if r.get("status") != "ok":
                 continue
-            out.append(0.0 if r["flows"] else 1.0)
+            out.append(0.0 if classify(r)["flows"] else 1.0)
         return float(np.mean(out)) if out else math.nan
 
     def next_jobs(self, results):
-        """New specs once the previous stage is complete, [] while waiting"""
+        """New specs once the previous stage is complete, [] while waiting.
+        grid: the bracket from seed 1 (the last grid cv before the first
+        that does not flow); bracket: seeds 2 and 3 at both ends, moving the
+        bracket down (up) a grid step while its lower (upper) end clogs in
+        half the seeds or more (flows in more than half); bisect: `levels`
+        midpoints with every seed"""
         if self.done:
             return []
         if self.stage == "grid":
@@ -528,9 +608,33 @@ class LimitSearch:
                 return []
             self.lo, self.hi = lo, self.cvs[self.cvs.index(lo) + 1]
             self.stage = "bracket"
-            return [self.spec(cv, sd) for cv in (self.lo, self.hi) for sd in self.seeds[1:]]
-        if self.stage in ("bracket", "bisect"):
-            if self.stage == "bisect":
+        if self.stage == "bracket":
+            need = [self.spec(cv, sd) for cv in (self.lo, self.hi) for sd in self.seeds
+                    if case_name(self.spec(cv, sd)) not in results]
+            if need:
+                return need
+            plo = self.clog_fraction(results, self.lo, self.seeds)
+            phi = self.clog_fraction(results, self.hi, self.seeds)
+            i = self.cvs.index(self.lo) if self.lo in self.cvs else None
+            if plo >= 0.5 and i is not None and i > 0:
+                self.lo, self.hi = self.cvs[i - 1], self.lo
+                return self.next_jobs(results)
+            if plo >= 0.5:
+                self.done = True
+                self.note = f"the lowest cv {self.lo} clogs in half the seeds or more"
+                return []
+            j = self.cvs.index(self.hi) if self.hi in self.cvs else None
+            if phi < 0.5 and j is not None and j + 1 < len(self.cvs):
+                self.lo, self.hi = self.hi, self.cvs[j + 1]
+                return self.next_jobs(results)
+            if phi < 0.5:
+                self.done = True
+                self.note = f"the largest cv {self.hi} clogs in fewer than half the seeds"
+                return []
+            self.stage = "bisect"
+            self.mid = None
+        if self.stage == "bisect":
+            if self.mid is not None:
                 p = self.clog_fraction(results, self.mid, self.seeds)
                 if p is None:
                     return []
@@ -539,14 +643,10 @@ class LimitSearch:
                         self.lo = self.mid
                     else:
                         self.hi = self.mid
-            else:
-                if any(self.clog_fraction(results, cv, self.seeds) is None for cv in (self.lo, self.hi)):
-                    return []
             if self.level >= self.levels:
                 self.done = True
                 return []
             self.level += 1
-            self.stage = "bisect"
             self.mid = round(0.5 * (self.lo + self.hi), 3)
             return [self.spec(self.mid, sd) for sd in self.seeds]
         return []
@@ -601,9 +701,11 @@ def write_csv(results, path):
     rows = sorted(results.values(), key=lambda r: (r["kind"], r["W"], r["dp"], r["cv"], r["seed"], not r["lub"]))
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(CSV_COLUMNS)
         for r in rows:
+            if r.get("status") == "ok":
+                r = dict(r, **classify(r))   # results of older drivers too
             out = []
             for c in CSV_COLUMNS:
                 if c == "W_mm":
@@ -654,6 +756,8 @@ def main():
     ap.add_argument("-case", action="append", default=[], metavar="SPEC",
                     help="run these cases instead of a plan: kind=periodic,W=2,dp=1000,cv=0.1[,seed=1,lub=1,end=0.3]")
     ap.add_argument("-retry-failed", action="store_true", help="run failed cases again")
+    ap.add_argument("-rerun-other-builds", action="store_true",
+                    help="run again the finished cases made by another solver build (column solver_build)")
     ap.add_argument("-nice", type=int, default=0, help="nice level of the solvers (default 0)")
     ap.add_argument("-report-only", action="store_true", help="CSV, plots and report from the finished cases")
     ap.add_argument("-no-report", action="store_true", help="CSV only")
@@ -667,7 +771,8 @@ def main():
         specs, searches = [parse_custom(c) for c in a.case], []
     else:
         specs, searches = plan(mode)
-    runner = Runner(work, a.retry_failed, a.nice)
+    env, build = snapshot_build(work) if not a.report_only else (None, "")
+    runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds)
     csv_path = os.path.join(out, "study.csv")
 
     results = {}
@@ -683,11 +788,13 @@ def main():
             if r.get("complete"):
                 results[name] = r
         write_csv(results, csv_path)
-        return report(out, csv_path, mode, a)
+        return report(out, csv_path, mode, a, work)
 
-    print(f"study ({mode}): {len(queue)} planned cases + clog-limit search, {a.j} at a time; "
-          f"work {work}; load average {os.getloadavg()[0]:.2f}", flush=True)
+    print(f"study ({mode}): {len(queue)} planned cases" + (" + the clog-limit search" if searches else "")
+          + f", {a.j} at a time; work {work}; solver build {build} (a copy); "
+          f"load average {os.getloadavg()[0]:.2f}", flush=True)
     t0 = time.time()
+    load0 = os.getloadavg()[0]
     done_est = 0.0
     n_done = n_run = n_fail = 0
     failures = []
@@ -735,7 +842,7 @@ def main():
                 scale = elapsed / consumed if n_run and consumed > 0 else None
                 pending = sum(0 if se.done else 1 for se in searches)
                 eta = f"~{hms(left * scale)}" if scale else "estimating"
-                what = r.get("outcome", "") if r.get("status") == "ok" else f"{r.get('status')}: {r.get('error', '')[:160]}"
+                what = classify(r)["outcome"] if r.get("status") == "ok" else f"{r.get('status')}: {r.get('error', '')[:160]}"
                 vel = (f" sand {r['sand_velocity']:.4g} fluid {r['fluid_velocity']:.4g} ratio {r['ratio']:.3f}"
                        if r.get("status") == "ok" else "")
                 took = "" if r.get("skipped") else f" ({hms(r.get('wall_s', 0))} wall)"
@@ -748,6 +855,15 @@ def main():
                 states = ", ".join(f"{k} t={runner.progress.get(k, (0, 0))[0]:.2f}s" for k in running)
                 print(f"  running: {states}", flush=True)
     write_csv(results, csv_path)
+    # one line per invocation (a resumed study has several): the report
+    # states the sweep's wall time from these
+    inv = os.path.join(work, "invocations.csv")
+    new_file = not os.path.isfile(inv)
+    with open(inv, "a") as f:
+        if new_file:
+            f.write("start_utc,wall_s,cases_run,cases_kept,not_ok,jobs,nproc,load_start,load_end,solver_build\n")
+        f.write(f"{time.strftime('%Y-%m-%dT%H:%M:%SZ', time.gmtime(t0))},{time.time() - t0:.0f},{n_run},"
+                f"{n_done - n_run},{n_fail},{a.j},{os.cpu_count()},{load0:.2f},{os.getloadavg()[0]:.2f},{build}\n")
     for se in searches:
         if se.note:
             print(f"clog limit W {se.W * 1e3:g} mm: {se.note}")
@@ -756,7 +872,7 @@ def main():
     if not a.no_report:
         if mode in ("full", "quick"):
             drop_test(work, out)
-        rc = report(out, csv_path, mode, a)
+        rc = report(out, csv_path, mode, a, work)
         if rc:
             return rc
     return 0
@@ -792,10 +908,10 @@ def drop_test(work, out):
         f.write("\n".join(lines) + "\n")
 
 
-def report(out, csv_path, mode, a):
+def report(out, csv_path, mode, a, work):
     if a.no_report:
         return 0
-    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode]
+    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode, work]
     return subprocess.run(cmd).returncode
 
 

@@ -7,6 +7,8 @@
 #include "demSettings.H"
 #include "fvc.H"
 #include "interpolation.H"
+#include "interpolationCellPoint.H"
+#include "polyMeshTetDecomposition.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
@@ -185,11 +187,87 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
 
 
 template<int Dim>
+Foam::boolList Foam::slurry::demCloudImpl<Dim>::findConvexCells() const
+{
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    const pointField& pts = mesh_.points();
+    boolList convex(mesh_.nCells(), true);
+    forAll(convex, c)
+    {
+        const labelList& cellPts = mesh_.cellPoints()[c];
+        const scalar tol = 1e-8*Foam::cbrt(mesh_.V()[c]);
+        for (const label f : mesh_.cells()[c])
+        {
+            const vector n = (own[f] == c ? 1 : -1)*Sf[f]/mag(Sf[f]);
+            for (const label p : cellPts)
+            {
+                if (((pts[p] - Cf[f]) & n) > tol) convex[c] = false;
+            }
+        }
+    }
+    return convex;
+}
+
+
+template<int Dim>
 Foam::label Foam::slurry::demCloudImpl<Dim>::locate(const point& x, label seed) const
 {
+    // Most grains stay in their cell from one fluid step to the next: in a
+    // convex cell with planar faces, strictly inside every face plane is
+    // inside the cell, which the search's tetrahedra would find too (at a
+    // dozen times the cost)
+    if (seed >= 0 && convexCell_[seed])
+    {
+        const vectorField& Sf = mesh_.faceAreas();
+        const vectorField& Cf = mesh_.faceCentres();
+        const labelList& own = mesh_.faceOwner();
+        bool inside = true;
+        for (const label f : mesh_.cells()[seed])
+        {
+            inside = inside && ((x - Cf[f]) & (own[f] == seed ? Sf[f] : -Sf[f])) < 0;
+        }
+        if (inside) return seed;
+    }
+    // No seed: the octree, not a linear search over all cells
+    if (seed < 0) return search_.findCell(x, -1, true);
     label c = search_.findCell(x, seed, false);
     if (c < 0) c = search_.findCell(x, -1, true);
     return c;
+}
+
+
+template<int Dim>
+Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
+(
+    const interpolation<vector>& UInterp, const point& x, label c
+)
+{
+    // cellPoint as OpenFOAM's cellPointWeight does it (the first of the
+    // cell's tetrahedra that holds the point, the same tolerance, the same
+    // sums: bitwise the same value), with the cell's tetrahedra decomposed
+    // once instead of at every call; any other case goes to OpenFOAM's
+    const auto* cellPoint = dynamic_cast<const interpolationCellPoint<vector>*>(&UInterp);
+    if (!cellPoint) return UInterp.interpolate(x, c);
+    List<tetIndices>& tets = cellTets_[c];
+    if (tets.empty()) tets = polyMeshTetDecomposition::cellTetIndices(mesh_, c);
+    const scalar V = mesh_.cellVolumes()[c];
+    const scalar tol = cellPointWeight::tol;
+    barycentric w;
+    for (const tetIndices& t : tets)
+    {
+        const scalar det = t.tet(mesh_).pointToBarycentric(x, w);
+        if
+        (
+            mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+         && w[0] + w[1] + w[2] < 1 + tol
+        )
+        {
+            return cellPoint->interpolate(w, t);
+        }
+    }
+    return UInterp.interpolate(x, c);  // outside all: OpenFOAM's nearest tet
 }
 
 
@@ -220,7 +298,7 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
     for (std::size_t i = 0; i < system_->size(); ++i)
     {
         const label c = cellOfId_[ids[i]];
-        const vector uf = UInterp->interpolate(toFoamPoint(x[i]), c);
+        const vector uf = interpolateU(UInterp(), toFoamPoint(x[i]), c);
         const vector slipVector(uf - toFoam(v[i]));
         const scalar slip = mag(slipVector);
         const scalar Vp = sphereVolume(r[i]);
@@ -460,6 +538,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     drag_(dragModel::New(couplingDict_)),
     porosity_(porosityModel::New(couplingDict_, mesh_)),
     search_(mesh_),
+    convexCell_(findConvexCells()),
+    cellTets_(mesh_.nCells()),
     zMid_(0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z())),
     nextId_(0),
     nLeft_(0),
@@ -468,6 +548,9 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     particleVolume_(0),
     clippedVolume_(0),
     momentumImbalance_(0),
+    couplingNumber_(0),
+    couplingNumberCell_(-1),
+    couplingWarned_(false),
     frozen_(false),
     explicitDrag_(false),
     explicitRatio_(0),
@@ -611,8 +694,18 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << "DEM substep " << e.requestedStep() << " s (deltaT " << dt << " / nSubsteps "
             << nSubsteps_ << ") exceeds the critical step " << e.criticalStep() << " s of the "
             << e.mechanism().c_str() << "." << nl << "    Raise nSubsteps in constant/couplingProperties to at least "
-            << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict."
-            << exit(FatalError);
+            << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict";
+        if (e.mechanism().find("lubrication") != std::string::npos)
+        {
+            // The squeeze-film step grows in proportion to h_min
+            const scalar rr = system_->config().contact.roughnessRatio;
+            FatalError
+                << ";" << nl << "    or raise roughnessRatio (now " << rr << ", h_min as a fraction"
+                << " of the radius; contact subdictionary of constant/demProperties, valid (0, 1])"
+                << " to at least " << rr*e.requestedStep()/e.criticalStep()
+                << ", or switch lubrication off there";
+        }
+        FatalError << "." << exit(FatalError);
     }
     checkParticleStates("after the DEM substeps");
     try
@@ -667,13 +760,39 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
 }
 
 
+namespace
+{
+    //- Largest drag coupling number before the warning (see reportExchange)
+    constexpr Foam::scalar couplingNumberLimit = 0.1;
+}
+
+
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
 {
     Info<< "DEM: solid volume mapped " << mappedVolume_ << " of " << particleVolume_
         << " m3, relative error " << (mappedVolume_ - particleVolume_)/max(particleVolume_, VSMALL)
         << " (clipped at porosityMin " << clippedVolume_ << "), momentum exchange imbalance "
-        << momentumImbalance_ << endl;
+        << momentumImbalance_ << nl
+        << "DEM: drag coupling number deltaT K/(rho eps) " << couplingNumber_ << endl;
+    if (couplingNumber_ > couplingNumberLimit && !couplingWarned_)
+    {
+        couplingWarned_ = true;
+        WarningInFunction
+            << "drag coupling number deltaT K/(rho eps) = " << couplingNumber_
+            << " in cell " << couplingNumberCell_ << " at "
+            << mesh_.C()[couplingNumberCell_] << " (time " << mesh_.time().timeName()
+            << ") is above " << couplingNumberLimit << ":" << nl
+            << "    the fluid step is not short against the fluid's drag"
+            << " relaxation time, and the staggered exchange (grains see the"
+            << " fluid velocity of the start of the step) biases the mean"
+            << " velocities: +3 to +7 % at 0.07, +27 % at 0.14 on the 4 mm"
+            << " periodic segment." << nl
+            << "    Reduce deltaT in system/controlDict to at most "
+            << mesh_.time().deltaTValue()*0.5*couplingNumberLimit/couplingNumber_
+            << " s (keeping the DEM step: nSubsteps in constant/couplingProperties"
+            << " in proportion). (Reported once.)" << endl;
+    }
 }
 
 
@@ -716,21 +835,48 @@ void Foam::slurry::demCloudImpl<Dim>::mapPorosity()
     const label nOwned = label(system_->size());
     if (exchange_)
     {
-        // Owned particles and ghosts: each processor maps the parts of the
-        // spheres inside its cells; what no processor placed (outside the
-        // whole mesh) goes to the owner's centre cell, as in serial
-        particleCellsWithGhosts(centres, radii, cells);
-        scalarList placed(centres.size(), Zero);
-        porosity_->solidVolume(centres, radii, cells, search_, solid, &placed);
-        const scalarList ghostPlaced(SubList<scalar>(placed, centres.size() - nOwned, nOwned));
+        // Owned particles (exactly split, also across processor faces, or
+        // sampled in local cells), then the ghosts whose owner could not
+        // place them whole (sampled in local cells), what no processor
+        // placed (outside the whole mesh) to the owner's centre cell as
+        // in serial, then the model's smoothing
+        particleCells(centres, radii, cells);
+        scalarList placed(nOwned, Zero);
+        porosity_->splitOwned(centres, radii, cells, search_, solid, placed);
+        scalarList unplaced(nOwned, Zero);
+        for (label i = 0; i < nOwned; ++i)
+        {
+            unplaced[i] = placed[i] < (1 - 1e-12)*sphereVolume(radii[i]) ? 1 : 0;
+        }
+        scalarList ghostUnplaced;
+        exchange_->toGhosts(unplaced, ghostUnplaced);
+        List<point> gCentres;
+        scalarList gRadii;
+        labelList gCells;
+        particleCellsWithGhosts(gCentres, gRadii, gCells);
+        DynamicList<point> sc;
+        DynamicList<scalar> sr;
+        DynamicList<label> which;
+        forAll(ghostUnplaced, g)
+        {
+            if (ghostUnplaced[g] == 0) continue;
+            sc.append(gCentres[nOwned + g]);
+            sr.append(gRadii[nOwned + g]);
+            which.append(g);
+        }
+        scalarList sampledPlaced(sc.size(), Zero);
+        porosity_->sampleGhosts(sc, sr, search_, solid, sampledPlaced);
+        scalarList ghostPlaced(ghostUnplaced.size(), Zero);
+        forAll(which, k) ghostPlaced[which[k]] = sampledPlaced[k];
         scalarList remote(nOwned, Zero);
         exchange_->sumToOwners(ghostPlaced, remote);
         for (label i = 0; i < nOwned; ++i)
         {
             const scalar Vp = sphereVolume(radii[i]);
             const scalar rest = Vp - placed[i] - remote[i];
-            if (rest > 1e-12*Vp) solid[cells[i]] += rest;
+            if (unplaced[i] != 0 && rest > 1e-12*Vp) solid[cells[i]] += rest;
         }
+        porosity_->finish(radii, solid);
     }
     else
     {
@@ -765,6 +911,7 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     vectorField& Fc = fields_.particleForceExplicit.primitiveFieldRef();
     Kc = 0;
     vectorField dragSum(mesh_.nCells(), Zero);
+    scalarField KSum(mesh_.nCells(), Zero);
     vector totalDrag(Zero);
     if (system_->time() > 0 || frozen_)
     {
@@ -777,6 +924,7 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
               : toFoam(system_->averageDragForce(i));
             dragSum[cells[i]] += F;
             totalDrag += F;
+            KSum[cells[i]] += KOfId_[ids[i]];
             if (!explicitDrag_) Kc[cells[i]] += KOfId_[ids[i]];
         }
     }
@@ -789,6 +937,16 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     const vector fluidTotal = gSum((Fc - Kc*U)*V);
     reduce(totalDrag, sumOp<vector>());
     momentumImbalance_ = mag(fluidTotal + totalDrag)/max(mag(totalDrag), VSMALL);
+
+    // The fluid relaxes towards the grains at the rate K/(rho eps); the
+    // grains see the fluid velocity of the start of the step
+    const scalarField number
+    (
+        mesh_.time().deltaTValue()*KSum/V
+       /(fields_.rho.value()*fields_.porosity.primitiveField())
+    );
+    couplingNumberCell_ = number.size() ? findMax(number) : -1;
+    couplingNumber_ = couplingNumberCell_ >= 0 ? number[couplingNumberCell_] : 0;
 }
 
 

@@ -21,6 +21,8 @@ Description
 #include "meshSearch.H"
 #include "foamVtkSeriesWriter.H"
 #include "DynamicList.H"
+#include "tetIndices.H"
+#include "interpolation.H"
 
 #include "slurryDem/system/System.hpp"
 
@@ -77,6 +79,12 @@ class demCloudImpl
     autoPtr<dragModel> drag_;
     autoPtr<porosityModel> porosity_;
     meshSearch search_;
+    //- Cells where a point strictly inside every face plane is inside the
+    //  cell (convex, planar faces): located without the search
+    boolList convexCell_;
+    //- Tetrahedra of the cells the fluid velocity was interpolated in
+    //  (decomposed on first use)
+    List<List<tetIndices>> cellTets_;
 
     //- 2D: the slab's mid-plane z of the particle centres
     scalar zMid_;
@@ -102,6 +110,12 @@ class demCloudImpl
     scalar clippedVolume_;
     //- Relative momentum imbalance of the last exchange
     scalar momentumImbalance_;
+    //- Largest deltaT K/(rho eps) of a cell: the fluid step against the
+    //  fluid's drag relaxation time (staggered-coupling error), and
+    //  whether its warning was given
+    scalar couplingNumber_;
+    label couplingNumberCell_;
+    mutable bool couplingWarned_;
     //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
     bool frozen_;
 
@@ -167,9 +181,12 @@ class demCloudImpl
         //  not finite or runs away
         void checkParticleStates(const char* when) const;
         label locate(const point& x, label seed) const;
+        boolList findConvexCells() const;
         void handleParticlesOutsideMesh();
         void reinjectWaiting();
         void setFluidForces();
+        //- Fluid velocity at x in cell c
+        vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
         //- Explicit drag: stop when a particle's slip reversed and grew
         //  over consecutive fluid steps beyond the linear stability limit
         void checkExplicitDrag

@@ -542,6 +542,44 @@ public:
         }
     }
 
+    //- A value per owned particle to its ghost copies (in ghost order)
+    void toGhosts(const scalarList& ownedValue, scalarList& ghostValue)
+    {
+        const label tag = UPstream::msgType();
+        const label start = UPstream::nRequests();
+        List<scalarList> recvBuf(nProcs_), sendBuf(nProcs_);
+        label nGhosts = 0;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            nGhosts += recvGhosts_[p];
+            if (!recvGhosts_[p]) continue;
+            recvBuf[p].setSize(recvGhosts_[p]);
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<char*>(recvBuf[p].data()), recvBuf[p].byteSize(), tag
+            );
+        }
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            if (sendGhosts_[p].empty()) continue;
+            sendBuf[p].setSize(sendGhosts_[p].size());
+            forAll(sendGhosts_[p], k) sendBuf[p][k] = ownedValue[sendGhosts_[p][k]];
+            UOPstream::write
+            (
+                Pstream::commsTypes::nonBlocking, p,
+                reinterpret_cast<const char*>(sendBuf[p].cdata()), sendBuf[p].byteSize(), tag
+            );
+        }
+        UPstream::waitRequests(start);
+        ghostValue.setSize(nGhosts);
+        label g = 0;
+        for (label p = 0; p < nProcs_; ++p)
+        {
+            forAll(recvBuf[p], k) ghostValue[g++] = recvBuf[p][k];
+        }
+    }
+
     //- Reverse of the ghost update: a value per ghost back to its owner,
     //  summed into ownedSum (by owned index)
     void sumToOwners(const scalarList& ghostValue, scalarList& ownedSum)

@@ -13,13 +13,15 @@ Description
 
     Models:
       - centreCell: all of a particle's volume in the cell of its centre;
-      - divided: the volume split over sample points filling the sphere
-        (a 5x5x5 lattice, the points inside it), each in its own cell, so
-        particles straddling cells are shared between them;
-      - diffusion: centreCell smoothed by a conservative diffusion over a
-        length of `bandwidth` particle diameters (diffusionCoeffs), for
-        cells as small as or smaller than particles.
-
+      - divided: each sphere split exactly over the cells it overlaps
+        (caps beyond crossed faces, wedges beyond two; sphereCellSplit),
+        a smooth function of the particle position, so the porosity and
+        d(porosity)/dt change continuously as grains cross faces. Where
+        cells are thinner than the radius (or not hexahedra) the sphere
+        is split over sample points instead, with a warning;
+      - diffusion: the divided split smoothed by a conservative diffusion
+        over a length of `bandwidth` particle diameters (diffusionCoeffs),
+        for cells as small as or smaller than particles.
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurryPorosityModel_H
@@ -62,21 +64,51 @@ public:
     );
 
     //- Solid volume [m3] per cell of spheres with these centres, radii
-    //  and centre cells (search: for locating sample points).
-    //  Parallel runs pass placed: spheres with cell -1 are then ghosts
-    //  (centre on another processor) that add the parts of their volume
-    //  inside local cells; parts of owned spheres outside the local mesh
-    //  are left out (not given to the centre cell); placed[i] returns the
-    //  volume of sphere i mapped here. Collective (every processor calls)
+    //  and centre cells (search: for locating sample points)
     virtual void solidVolume
     (
         const UList<point>& centres,
         const UList<scalar>& radii,
         const labelUList& cells,
         const meshSearch& search,
-        scalarField& volume,
-        scalarList* placed = nullptr
+        scalarField& volume
     ) const = 0;
+
+
+    // Parallel runs: the same map in three collective steps, the owned
+    // particles' and the ghosts' (copies of particles owned by another
+    // processor, centre outside the local mesh) contributions apart; the
+    // result equals the serial map to round-off
+
+        //- Owned spheres (centre cells given): placed[i] returns the volume
+        //  accounted for (mapped here or sent across processor faces);
+        //  sample points outside the local mesh are left out. Default: the
+        //  serial map, every sphere placed whole
+        virtual void splitOwned
+        (
+            const UList<point>& centres,
+            const UList<scalar>& radii,
+            const labelUList& cells,
+            const meshSearch& search,
+            scalarField& volume,
+            scalarList& placed
+        ) const;
+
+        //- Ghost spheres their owner did not place whole: the parts inside
+        //  local cells (placed[i] returns them). Default: nothing
+        virtual void sampleGhosts
+        (
+            const UList<point>& centres,
+            const UList<scalar>& radii,
+            const meshSearch& search,
+            scalarField& volume,
+            scalarList& placed
+        ) const;
+
+        //- After all contributions (ownedRadii: this processor's owned
+        //  particles): smoothing. Default: nothing
+        virtual void finish(const UList<scalar>& ownedRadii, scalarField& volume) const
+        {}
 };
 
 } // End namespace slurry

@@ -8,10 +8,13 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "porosityModel.H"
+#include "sphereCellSplit.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "fvcLaplacian.H"
 #include "zeroGradientFvPatchFields.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
 #include "mathematicalConstants.H"
 
 namespace Foam
@@ -26,24 +29,16 @@ static scalar sphereVolume(scalar r)
     return 4.0/3.0*constant::mathematical::pi*r*r*r;
 }
 
-//- All of each sphere's volume in the cell of its centre (ghosts, cell
-//  -1, have their centre cell on another processor: nothing here)
+//- All of each sphere's volume in the cell of its centre
 static void centreCellVolume
 (
-    const UList<scalar>& radii, const labelUList& cells, scalarField& volume,
-    scalarList* placed
+    const UList<scalar>& radii, const labelUList& cells, scalarField& volume
 )
 {
     volume = 0;
     forAll(radii, i)
     {
-        if (cells[i] < 0)
-        {
-            if (placed) (*placed)[i] = 0;
-            continue;
-        }
         volume[cells[i]] += sphereVolume(radii[i]);
-        if (placed) (*placed)[i] = sphereVolume(radii[i]);
     }
 }
 
@@ -56,118 +51,215 @@ public:
     void solidVolume
     (
         const UList<point>&, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch&, scalarField& volume,
-        scalarList* placed
+        const labelUList& cells, const meshSearch&, scalarField& volume
     ) const
     {
-        centreCellVolume(radii, cells, volume, placed);
+        centreCellVolume(radii, cells, volume);
+    }
+};
+
+
+//- Sample points filling the unit sphere (a 5x5x5 lattice, equal weights)
+static List<vector> sphereSamples()
+{
+    const label n = 5;
+    DynamicList<vector> pts;
+    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
+    for (label k = 0; k < n; ++k)
+    {
+        const vector x
+        (
+            (2*i + 1 - n)/scalar(n), (2*j + 1 - n)/scalar(n),
+            (2*k + 1 - n)/scalar(n)
+        );
+        if (magSqr(x) <= 1) pts.append(x);
+    }
+    return List<vector>(std::move(pts));
+}
+
+
+//- Each sphere split exactly over the cells it overlaps (sphereCellSplit),
+//  by sample points where the exact split does not apply
+class dividedVolume
+{
+    const fvMesh& mesh_;
+    sphereCellSplit exact_;
+    List<vector> samples_;
+    mutable bool warned_;
+
+public:
+
+    explicit dividedVolume(const fvMesh& mesh)
+    :
+        mesh_(mesh), exact_(mesh), samples_(sphereSamples()), warned_(false)
+    {}
+
+    void operator()
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume
+    ) const
+    {
+        volume = 0;
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            if (exact_.split(centres[i], radii[i], cells[i], volume)) continue;
+            ++nSampled;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, cells[i], false);
+                // Points beyond walls or patches stay with the centre cell
+                volume[c >= 0 ? c : cells[i]] += w;
+            }
+        }
+        warnSampled(nSampled, radii.size());
+    }
+
+    //- Parallel: owned spheres, the exact split with the parts across
+    //  processor faces delivered to the cells on the other side; sampled
+    //  spheres place only their points in local cells
+    void owned
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume, scalarList& placed
+    ) const
+    {
+        volume = 0;
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        scalarField remote(mesh_.nBoundaryFaces(), Zero);
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            placed[i] = sphereVolume(radii[i]);
+            if (exact_.split(centres[i], radii[i], cells[i], volume, &remote)) continue;
+            ++nSampled;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            placed[i] = 0;
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, cells[i], false);
+                if (c < 0) continue;
+                volume[c] += w;
+                placed[i] += w;
+            }
+        }
+        // What went across processor faces to the cells there
+        syncTools::swapBoundaryFaceList(mesh_, remote);
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            if (!isA<processorPolyPatch>(pp)) continue;
+            forAll(pp, k)
+            {
+                volume[pp.faceCells()[k]] += remote[pp.start() - mesh_.nInternalFaces() + k];
+            }
+        }
+        warnSampled(returnReduce(nSampled, sumOp<label>()), returnReduce(radii.size(), sumOp<label>()));
+    }
+
+    //- Parallel: ghosts' sample points in local cells
+    void ghosts
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const meshSearch& search, scalarField& volume, scalarList& placed
+    ) const
+    {
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        const boundBox local(mesh_.points(), false);
+        forAll(radii, i)
+        {
+            placed[i] = 0;
+            vector d = local.nearest(centres[i]) - centres[i];
+            if (twoD) d[emptyDir] = 0;
+            if (mag(d) >= radii[i]) continue;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, -1, true);
+                if (c < 0) continue;
+                volume[c] += w;
+                placed[i] += w;
+            }
+        }
+    }
+
+    void warnSampled(label nSampled, label n) const
+    {
+        if (nSampled && !warned_)
+        {
+            warned_ = true;
+            WarningInFunction
+                << nSampled << " of " << n << " particles are split"
+                << " over cells by sample points, not exactly: their cells are"
+                << " thinner than the particle radius, or the mesh is not of"
+                << " hexahedra here. Their porosity changes in steps of one"
+                << " sample (1/" << samples_.size() << " of a particle) as they"
+                << " move; use cells wider than a particle, or porosityModel"
+                << " diffusion. (Reported once.)" << endl;
+        }
     }
 };
 
 
 class divided : public porosityModel
 {
-    //- Sample points of the unit sphere (equal volume weights)
-    List<vector> offsets_;
+    dividedVolume split_;
 
 public:
     TypeName("divided");
 
     divided(const dictionary&, const fvMesh& mesh)
     :
-        porosityModel(mesh)
-    {
-        const label n = 5;
-        DynamicList<vector> pts;
-        for (label i = 0; i < n; ++i)
-        for (label j = 0; j < n; ++j)
-        for (label k = 0; k < n; ++k)
-        {
-            const vector x
-            (
-                (2*i + 1 - n)/scalar(n), (2*j + 1 - n)/scalar(n),
-                (2*k + 1 - n)/scalar(n)
-            );
-            if (magSqr(x) <= 1) pts.append(x);
-        }
-        offsets_.transfer(pts);
-    }
+        porosityModel(mesh), split_(mesh)
+    {}
 
     void solidVolume
     (
         const UList<point>& centres, const UList<scalar>& radii,
         const labelUList& cells, const meshSearch& search,
-        scalarField& volume, scalarList* placed
+        scalarField& volume
     ) const
     {
-        volume = 0;
-        // In 2D the points are projected into the plane (the mesh is one
-        // cell thick): the sphere's volume is still split exactly
-        const bool twoD = mesh_.nSolutionD() == 2;
-        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
-        const vectorField& Sf = mesh_.faceAreas();
-        const vectorField& Cf = mesh_.faceCentres();
-        const labelList& own = mesh_.faceOwner();
-        // Parallel: this processor's cells only (ghost spheres that do
-        // not reach them need no search)
-        const boundBox local(mesh_.points(), false);
-        forAll(radii, i)
-        {
-            const bool ghost = cells[i] < 0;
-            if (placed) (*placed)[i] = 0;
-            if (ghost)
-            {
-                const point nearest = local.nearest(centres[i]);
-                vector d = nearest - centres[i];
-                if (twoD) d[emptyDir] = 0;
-                if (mag(d) >= radii[i]) continue;
-            }
-            else
-            {
-                // A sphere inside its cell (the common case) needs no
-                // sampling; the empty direction's faces are no boundary to
-                // a 2D particle
-                bool inside = true;
-                for (const label f : mesh_.cells()[cells[i]])
-                {
-                    const vector n = (own[f] == cells[i] ? 1 : -1)*Sf[f]/mag(Sf[f]);
-                    if (twoD && mag(n[emptyDir]) > 0.5) continue;
-                    inside = inside && ((Cf[f] - centres[i]) & n) >= radii[i];
-                }
-                if (inside)
-                {
-                    volume[cells[i]] += sphereVolume(radii[i]);
-                    if (placed) (*placed)[i] = sphereVolume(radii[i]);
-                    continue;
-                }
-            }
-            const scalar w = sphereVolume(radii[i])/offsets_.size();
-            scalar here = 0;
-            for (const vector& o : offsets_)
-            {
-                point x = centres[i] + radii[i]*o;
-                if (twoD) x[emptyDir] = centres[i][emptyDir];
-                const label c = ghost ? search.findCell(x, -1, true) : search.findCell(x, cells[i], false);
-                if (c >= 0)
-                {
-                    volume[c] += w;
-                    here += w;
-                }
-                else if (!placed)
-                {
-                    // Points beyond walls or patches stay with the centre
-                    // cell (parallel: the owner adds what no processor
-                    // placed)
-                    volume[cells[i]] += w;
-                }
-            }
-            if (placed) (*placed)[i] = here;
-        }
+        split_(centres, radii, cells, search, volume);
+    }
+
+    void splitOwned
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume, scalarList& placed
+    ) const
+    {
+        split_.owned(centres, radii, cells, search, volume, placed);
+    }
+
+    void sampleGhosts
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const meshSearch& search, scalarField& volume, scalarList& placed
+    ) const
+    {
+        split_.ghosts(centres, radii, search, volume, placed);
     }
 };
 
 
-class diffusion : public porosityModel
+//- The divided split (smooth in time as grains move), diffused
+class diffusion : public divided
 {
     scalar bandwidth_;
 
@@ -203,7 +295,7 @@ public:
 
     diffusion(const dictionary& dict, const fvMesh& mesh)
     :
-        porosityModel(mesh),
+        divided(dict, mesh),
         bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2)),
         dtStable_(stableStep())
     {
@@ -217,31 +309,25 @@ public:
 
     void solidVolume
     (
-        const UList<point>&, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch&,
-        scalarField& volume, scalarList* placed
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume
     ) const
     {
-        // The diffusion below is conservative: each owned sphere counts
-        // as placed whole (ghosts add nothing; the fluxes cross processor
-        // boundaries)
-        centreCellVolume(radii, cells, volume, placed);
-        scalar radiusSum = 0;
-        label nOwned = 0;
-        forAll(radii, i)
-        {
-            if (cells[i] < 0) continue;
-            radiusSum += radii[i];
-            ++nOwned;
-        }
-        reduce(radiusSum, sumOp<scalar>());
-        reduce(nOwned, sumOp<label>());
-        if (!nOwned) return;
+        divided::solidVolume(centres, radii, cells, search, volume);
+        finish(radii, volume);
+    }
+
+    void finish(const UList<scalar>& radii, scalarField& volume) const
+    {
+        // (parallel: the mean over all processors' particles, none may
+        // return before the collective steps below)
+        if (!returnReduce(radii.size(), sumOp<label>())) return;
 
         // Diffuse the solid fraction for a time T with D = 1, so that the
         // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
         // with zero-flux walls: conservative to round-off.
-        const scalar d = 2*radiusSum/nOwned;
+        const scalar d = 2*gAverage(scalarField(radii));
         const scalar T = 0.5*sqr(bandwidth_*d);
         volScalarField phi
         (
@@ -295,4 +381,32 @@ Foam::slurry::porosityModel::New
             << exit(FatalIOError);
     }
     return cstrIter()(couplingDict.optionalSubDict(modelType + "Coeffs"), mesh);
+}
+
+
+void Foam::slurry::porosityModel::splitOwned
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const labelUList& cells,
+    const meshSearch& search,
+    scalarField& volume,
+    scalarList& placed
+) const
+{
+    solidVolume(centres, radii, cells, search, volume);
+    forAll(radii, i) placed[i] = sphereVolume(radii[i]);
+}
+
+
+void Foam::slurry::porosityModel::sampleGhosts
+(
+    const UList<point>&,
+    const UList<scalar>& radii,
+    const meshSearch&,
+    scalarField&,
+    scalarList& placed
+) const
+{
+    forAll(radii, i) placed[i] = 0;
 }
