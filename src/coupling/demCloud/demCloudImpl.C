@@ -754,7 +754,9 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << returnReduce(c.ghostMessages, sumOp<scalar>())/max(steps, scalar(1)) << " messages; rebuilds "
             << returnReduce(c.migrateBytes, sumOp<scalar>()) << " bytes in "
             << returnReduce(c.migrateMessages, sumOp<scalar>()) << " messages; "
-            << c.reductions << " reductions (since start)" << nl;
+            << c.reductions << " reductions per processor; "
+            << returnReduce(c.seconds, maxOp<scalar>()) << " s in the exchange (the slowest"
+            << " processor, waiting included; since start)" << nl;
     }
     reportExchange();
 }

@@ -35,6 +35,8 @@ Description
 #include "PstreamBuffers.H"
 #include "processorPolyPatch.H"
 
+#include <chrono>
+
 namespace
 {
 // Stream a DEM vector or spin component by component
@@ -96,7 +98,22 @@ public:
         scalar migrateBytes = 0, migrateMessages = 0;
         scalar reductions = 0;
         label migrated = 0;
+        //- Wall time in the exchange [s]: waiting for the other
+        //  processors included (load imbalance shows here)
+        scalar seconds = 0;
     } stats;
+
+    //- Adds the wall time of its scope to stats.seconds
+    struct timer
+    {
+        scalar& total;
+        std::chrono::steady_clock::time_point start;
+        explicit timer(scalar& t) : total(t), start(std::chrono::steady_clock::now()) {}
+        ~timer()
+        {
+            total += std::chrono::duration<scalar>(std::chrono::steady_clock::now() - start).count();
+        }
+    };
 
     explicit exchange(demCloudImpl<Dim>& cloud)
     :
@@ -167,12 +184,14 @@ public:
 
     bool any(bool local)
     {
+        const timer t(stats.seconds);
         ++stats.reductions;
         return returnReduce(local, orOp<bool>());
     }
 
     double minimum(double local)
     {
+        const timer t(stats.seconds);
         ++stats.reductions;
         return returnReduce(local, minOp<scalar>());
     }
@@ -184,6 +203,7 @@ public:
         dem::Migration<Dim>& migration
     )
     {
+        const timer t(stats.seconds);
         ++stats.rebuilds;
         const auto& ids = system.ids();
         const auto& x = system.positions();
@@ -421,6 +441,7 @@ public:
         std::vector<dem::GhostParticle<Dim>>& ghosts
     )
     {
+        const timer t(stats.seconds);
         const auto& x = system.positions();
         scalar largest = 0;
         for (std::size_t i = 0; i < system.size(); ++i)
@@ -494,6 +515,7 @@ public:
         std::vector<dem::GhostState<Dim>>& ghosts
     )
     {
+        const timer t(stats.seconds);
         ++stats.substeps;
         const label tag = UPstream::msgType();
         const label start = UPstream::nRequests();
