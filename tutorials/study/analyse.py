@@ -649,7 +649,14 @@ def report(rows, out, mode, csv_path, work=None):
     w("| W mm | cv | ratio at each dp (Pa) | change lowest to highest dp | change over the last two dp |")
     w("| --- | --- | --- | --- | --- |")
     sens = {}
-    falling = levelling = total = 0
+    # noise of the ratio: its largest range between seeds at one setting
+    seedsets = {}
+    for r in rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            seedsets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["ratio"])
+    ranges = [max(v) - min(v) for v in seedsets.values() if len(v) >= 2]
+    noise = max(max(ranges) if ranges else 0.0, 0.01)
+    falling = rising = flat = levelling = total = 0
     for W in Ws:
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
         for cv in values(rs, "cv"):
@@ -661,23 +668,33 @@ def report(rows, out, mode, csv_path, work=None):
             last = rr[-1] - rr[-2]
             sens[(W, cv)] = ch
             total += 1
-            falling += ch < 0
-            levelling += len(sel) >= 3 and abs(last) < abs(rr[1] - rr[0])
+            falling += ch < -noise
+            rising += ch > noise
+            flat += abs(ch) <= noise
+            levelling += len(sel) >= 3 and ch < -noise and abs(last) < abs(rr[1] - rr[0])
             w(f"| {W:g} | {cv:g} | " + ", ".join(f"{r['dp_Pa']:g}: {r['ratio']:.3f}" for r in sel)
               + f" | {ch:+.3f} | {last:+.3f} |")
     w("")
     if total:
-        w(f"- The ratio falls from the lowest to the highest pressure in {falling} of {total} (W, cv) series; "
-          f"the last step is smaller than the first in {levelling} (levelling off).")
+        w(f"- Noise of the ratio: {noise:.3f} (the largest range between seeds at one setting"
+          + ("" if ranges else "; no repeated seeds, 0.01 assumed") + "). Over the pressure range the ratio "
+          f"falls by more than that in {falling} of {total} (W, cv) series, rises in {rising}, stays within it in "
+          f"{flat}; falls and then levels off in {levelling}.")
         for W in Ws:
             a, b = sens.get((W, 0.39)), sens.get((W, 0.18))
             if a is not None and b is not None:
+                resolved = abs(abs(a) - abs(b)) > noise
                 w(f"- W {W:g} mm: change of the ratio over the pressure range {a:+.3f} at cv 0.39 against "
-                  f"{b:+.3f} at cv 0.18: {'more' if abs(a) > abs(b) else 'less'} sensitive at 0.39.")
+                  f"{b:+.3f} at cv 0.18: {'more' if abs(a) > abs(b) else 'less'} sensitive at 0.39"
+                  + ("" if resolved else " (the difference is within the noise)") + ".")
             else:
                 w(f"- W {W:g} mm: cv 0.39 and 0.18 do not both flow at >= 2 pressures; no sensitivity comparison.")
-        verdict = "**agrees**" if falling == total else "**partly**" if falling > total / 2 else "**differs**"
-        w(f"- Verdict on 'falls as pressure rises': {verdict} ({falling}/{total}).")
+        verdict = ("**agrees**" if falling == total else "**partly**" if falling > total / 2
+                   else "**differs**")
+        w(f"- Verdict on 'falls as pressure rises, then levels off': {verdict} ({falling} of {total} series "
+          "fall beyond the noise). The velocities themselves grow less than linearly with pressure (the "
+          "velocity-pressure figure, beside the clear-water line of the same mesh): both phases slow together, "
+          "so their ratio moves little.")
     else:
         w("- Not enough flowing pressures per cv.")
     w("")
