@@ -489,6 +489,28 @@ def tutorial_parameters():
     return p
 
 
+def terminal_velocity(par):
+    """Single-grain settling velocity (Schiller-Naumann drag) from the
+    tutorials' material values; nan if they cannot be read"""
+    try:
+        d, rp = float(par["diameter"]), float(par["density"])
+        nu, rf = float(par["nu"]), float(par["rho"])
+        g = float(np.linalg.norm([float(v) for v in par["g"].split()]))
+    except (ValueError, KeyError):
+        return math.nan
+    if g == 0:
+        return 0.0
+    u = (rp - rf) * g * d * d / (18 * nu * rf)   # Stokes, then iterate
+    for _ in range(200):
+        re = max(u * d / nu, 1e-12)
+        cd = 24 / re * (1 + 0.15 * re**0.687) if re < 1000 else 0.44
+        u_new = math.sqrt(4 * (rp - rf) * g * d / (3 * cd * rf))
+        if abs(u_new - u) < 1e-12:
+            break
+        u = 0.5 * (u + u_new)
+    return u
+
+
 # ---------------------------------------------------------------- report
 
 def report(rows, out, mode, csv_path, work=None):
@@ -689,6 +711,23 @@ def report(rows, out, mode, csv_path, work=None):
                   + ("" if resolved else " (the difference is within the noise)") + ".")
             else:
                 w(f"- W {W:g} mm: cv 0.39 and 0.18 do not both flow at >= 2 pressures; no sensitivity comparison.")
+        ut = terminal_velocity(par)
+        lows = []
+        for W in Ws:
+            rs = [r for r in base_rows(rows, W) if r["flowing"]]
+            for cv in values(rs, "cv"):
+                sel = sorted([r for r in rs if r["cv"] == cv], key=lambda r: r["dp_Pa"])
+                if len(sel) >= 2:
+                    lo_, hi_ = sel[0], sel[-1]
+                    lows.append(f"W {W:g} mm cv {cv:g}: {lo_['dp_Pa']:g} Pa u_t/V_fluid "
+                                f"{ut / lo_['fluid_velocity']:.2f}, wall contacts per grain "
+                                f"{lo_['coordination_pw']:.2f}; {hi_['dp_Pa']:g} Pa {ut / hi_['fluid_velocity']:.2f}, "
+                                f"{hi_['coordination_pw']:.2f}")
+        if math.isfinite(ut) and lows:
+            w(f"- Gravity acts across the width here (tutorials' constant/g): one grain settles at u_t = {ut:.3f} m/s "
+              "(Schiller-Naumann, from the material values). Where u_t is comparable with the fluid velocity the "
+              "sand rides on the lower wall (wall contacts per grain up) and lags more; at high pressure it is "
+              "carried. " + "; ".join(lows) + ".")
         verdict = ("**agrees**" if falling == total else "**partly**" if falling > total / 2
                    else "**differs**")
         w(f"- Verdict on 'falls as pressure rises, then levels off': {verdict} ({falling} of {total} series "
