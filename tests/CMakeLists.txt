@@ -21,6 +21,8 @@ slurry_case_test(poiseuille_pressure_n40_dp1000 poiseuille/run -n 40 -p 1000 -d 
 slurry_case_test(poiseuille_periodic_n20_dp100  poiseuille/run -n 20 -p 100  -d periodic -t 1)
 slurry_case_test(poiseuille_drives_agree        poiseuille/compareDrives -n 20 -p 1000 -t 1)
 slurry_case_test(poiseuille_reference_mesh_n2   poiseuille/run -n 2  -p 100  -d pressure -t 0)
+# 40 cells across take 2-5 min on a busy 2-core VM
+set_tests_properties(poiseuille_pressure_n40_dp1000 PROPERTIES TIMEOUT 1200)
 
 # Coupling: one grain settling in quiescent water (Schiller-Naumann), with
 # momentum exchange and solid volume checked every step
