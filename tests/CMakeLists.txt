@@ -133,6 +133,10 @@ slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divi
 slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
+# open inlet and outlet on different processors: counts exact every step,
+# outflow removed, or re-injected at the inlet by the other processor
+slurry_case_test(parallel_throughflow_removed   parallel/run -m throughflow -r false)
+slurry_case_test(parallel_throughflow_recycled  parallel/run -m throughflow -r true)
 # The reference study's driver (tutorials/study/Allrun): two tiny cases in a
 # temporary copy; CSV columns and rows, plots, REPORT.md sections, resume
 # (finished cases kept), a failing case recorded without stopping the other
