@@ -129,6 +129,7 @@ endforeach()
 # boundary to 1e-12 (relative) after one fluid step, 1e-9 after four; restart in parallel and of the parallel
 # output serially
 slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f 2e-7)
+slurry_case_test(parallel_matches_serial_3d     parallel/run -m match3d -t 1e-9)
 slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divided -f 1e-12)
 slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
