@@ -729,6 +729,17 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
         const label injected = returnReduce(nRecycled_ - recycled0, sumOp<label>());
         globalCount_ += injected - removed;
         if (removed + injected) system_->redistribute();
+        // Every fluid step: the particles on all processors are those of
+        // the start, less those removed, plus those re-injected
+        const label total = returnReduce(label(system_->size()), sumOp<label>());
+        if (total != globalCount_)
+        {
+            FatalErrorInFunction
+                << "at time " << mesh_.time().timeName() << " the processors hold " << total
+                << " particles, " << globalCount_ << " expected (" << removed << " removed and "
+                << injected << " re-injected in this step): a particle was lost or doubled"
+                << exit(FatalError);
+        }
     }
     updateCouplingFields();
 
