@@ -52,30 +52,55 @@ typename System<Dim>::Vector System<Dim>::momentum() const
 }
 
 template<int Dim>
+template<class Visit>
+void System<Dim>::forEachListedPair(Visit&& visit) const
+{
+    // The pairs of the last list, also after particles were added or
+    // removed since (listToCurrent_ maps its indices to the current ones;
+    // a particle added since takes part from the next list on)
+    constexpr Index invalid = NeighbourList<Dim>::invalidIndex;
+    const std::size_t rows = neighbours_.pairStart.empty() ? 0 : neighbours_.pairStart.size() - 1;
+    if (rows == 0 || listToCurrent_.size() != rows) return;
+    for (std::size_t a = 0; a < rows; ++a)
+    {
+        const Index i = listToCurrent_[a];
+        if (i == invalid) continue;
+        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k)
+        {
+            const Index j = listToCurrent_[neighbours_.pairPartner[k]];
+            if (j != invalid) visit(i, j);
+        }
+    }
+    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
+    {
+        const Index i = listToCurrent_[neighbours_.wallParticle[k]];
+        if (i != invalid) visit(i, ~Index(0) - neighbours_.wallIndex[k]);
+    }
+}
+
+template<int Dim>
 std::vector<int> System<Dim>::contactsPerParticle() const
 {
     std::vector<int> count(size(), 0);
-    if (!listValid_) return count; // no list yet: nothing has been found to touch
     const Particles<Dim>& p = particles_;
-    for (std::size_t i = 0; i < size(); ++i)
-        for (Index k = neighbours_.pairStart[i]; k < neighbours_.pairStart[i + 1]; ++k)
+    const std::size_t n = p.size();
+    forEachListedPair([&](Index i, Index j) {
+        if (j >= n)
         {
-            const Index j = neighbours_.pairPartner[k];
-            const double touch = p.radius[i] + p.radius[j];
-            if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
-            {
-                ++count[i];
-                if (j < size()) ++count[j]; // not a ghost
-            }
+            // a wall (index ~j), at the particle's wrapped position
+            Vector x = p.position[i];
+            box_.wrap(x);
+            const Vector q = closestPoint(config_.walls[~Index(0) - j], x);
+            if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++count[i];
+            return;
         }
-    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
-    {
-        const Index i = neighbours_.wallParticle[k];
-        Vector x = p.position[i];
-        box_.wrap(x); // as the wall force sees it
-        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], x);
-        if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++count[i];
-    }
+        const double touch = p.radius[i] + p.radius[j];
+        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
+        {
+            if (i < size()) ++count[i];
+            if (j < size()) ++count[j]; // not a ghost
+        }
+    });
     return count;
 }
 
@@ -85,25 +110,24 @@ ContactCounts System<Dim>::contactCounts() const
     // A pair with a ghost is counted by the process owning the lower id,
     // so that counts summed over processes are those of the whole system
     ContactCounts counts;
-    if (!listValid_) return counts;
     const Particles<Dim>& p = particles_;
-    for (std::size_t i = 0; i < size(); ++i)
-        for (Index k = neighbours_.pairStart[i]; k < neighbours_.pairStart[i + 1]; ++k)
+    const std::size_t n = p.size();
+    forEachListedPair([&](Index i, Index j) {
+        if (j >= n)
         {
-            const Index j = neighbours_.pairPartner[k];
-            if (j >= size() && p.id[j] < p.id[i]) continue;
-            const double touch = p.radius[i] + p.radius[j];
-            if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
-                ++counts.particleParticle;
+            Vector x = p.position[i];
+            box_.wrap(x);
+            const Vector q = closestPoint(config_.walls[~Index(0) - j], x);
+            if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
+            return;
         }
-    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
-    {
-        const Index i = neighbours_.wallParticle[k];
-        Vector x = p.position[i];
-        box_.wrap(x);
-        const Vector q = closestPoint(config_.walls[neighbours_.wallIndex[k]], x);
-        if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
-    }
+        const bool ghostI = i >= size(), ghostJ = j >= size();
+        if (ghostI && ghostJ) return;
+        if ((ghostI || ghostJ) && p.id[ghostI ? i : j] < p.id[ghostI ? j : i]) return;
+        const double touch = p.radius[i] + p.radius[j];
+        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
+            ++counts.particleParticle;
+    });
     return counts;
 }
 

@@ -118,7 +118,9 @@ public:
     double kineticEnergy() const;           // translational + rotational
     double rotationalKineticEnergy() const;
     Vector momentum() const;
-    ContactCounts contactCounts() const;    // overlapping contacts now
+    // Overlapping contacts now, of the pairs listed at the last neighbour-
+    // list build (after add/remove: without the added particles)
+    ContactCounts contactCounts() const;
     std::vector<int> contactsPerParticle() const; // overlapping, incl. walls
     // Throws NonFiniteState naming the particle id and position.
     void checkFinite() const;
@@ -202,6 +204,10 @@ private:
     // Sets the history of the listed contacts present in the current
     // (valid) list; particles by id, owned or ghost.
     void applyHistory(const std::vector<ContactHistoryRecord>& records);
+    // visit(i, j) for every pair of the last list (current indices; a wall
+    // pair as j = ~0 - wall index), also after add/remove since
+    template<class Visit>
+    void forEachListedPair(Visit&& visit) const;
 };
 
 } // namespace slurry::dem
