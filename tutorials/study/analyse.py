@@ -826,8 +826,33 @@ def report(rows, out, mode, csv_path, work=None):
             w(f"- W {W:g} mm: n' (sand) {ns[0]:.2f} at cv {cvs[0]:g} to {ns[-1]:.2f} at {cvs[-1]:g}, linear trend "
               f"{slope:+.2f} per unit cv ({'falls' if slope < 0 else 'rises'}){lowhi}; K' of the sand / K' of the "
               f"fluid {min(kr):.2f}-{max(kr):.2f} (one slurry would need 1).")
-    w("- Verdict: the two phases give different K' whenever the ratio is below 1, as the reference says; the "
-      "n' trend is stated above per width and compared with 'falls with concentration'.")
+    below = sorted({(k[0], k[1]) for k, v in kn.items() if k[2] == "fluid" and v[0] < MU / 1.5})
+    if below:
+        w("- K' of the fluid below clear water's on the same mesh (" + ", ".join(f"W {a:g} mm cv {b:g}" for a, b in below)
+          + "): there the mean interstitial water velocity exceeds clear water's at the same gradient, the "
+          "oddity README notes for the 2 mm channel (\"Noticed, not yet explained\").")
+    trends, kratios = [], []
+    for W in Ws:
+        for phase in ("sand", "fluid"):
+            pts = sorted((k[1], v[1]) for k, v in kn.items() if k[0] == W and k[2] == phase)
+            if len(pts) >= 3:
+                trends.append((W, phase, np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)[0]))
+        for k, v in kn.items():
+            if k[0] == W and k[2] == "sand" and (W, k[1], "fluid") in kn:
+                kratios.append(v[0] / kn[(W, k[1], "fluid")][0])
+    if trends or kratios:
+        fall = [x for x in trends if x[2] < 0]
+        rat = [r["ratio"] for r in rows if r["flowing"] and r["kind"] == "periodic" and r["lub"]]
+        w("- Verdict: one equivalent slurry fails: at the same wall stress the sand's nominal shear rate is the "
+          f"fluid's times the velocity ratio ({min(rat):.2f}-{max(rat):.2f} over the flowing cases), so the two "
+          "phases give different (K', n') pairs (K' is compared only where n' is close; its unit is Pa s^n'): "
+          "**agrees**. "
+          "n' falls with concentration: " + ("**agrees**" if trends and len(fall) == len(trends) else
+                                            "**partly**" if fall else "**differs**" if trends else "not enough cv")
+          + (" (" + "; ".join(f"W {W:g} mm {ph}: {s:+.2f} per unit cv" for W, ph, s in trends) + ", over the cv "
+             "with >= 3 flowing pressures)" if trends else "") + ".")
+    else:
+        w("- Verdict: no cv flowed at 3 or more pressures; K' and n' not fitted.")
     w("")
 
     # ---- finding 5
