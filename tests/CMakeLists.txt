@@ -49,10 +49,14 @@ slurry_case_test(seed_checker_catches            seedParticles/checkerCatches)
 # Porosity split of one grain over cells (tests/porositySplit): divided is
 # exact against an integration (5e-6 of the grain volume), conservative
 # (1e-12) and continuous (no cell changes faster than 2 pi r^2 per unit
-# displacement) through a corner, along a wall and across a cyclic seam;
+# displacement) through a corner, along a wall and across a cyclic seam,
+# in 2D and on a 3D mesh (a cell corner, three cyclic directions' seams);
 # centreCell jumps by the whole grain and must fail the same check
 add_test(NAME porositySplit_divided_exact_continuous
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m divided)
+add_test(NAME porositySplit_divided_3D_corner
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m divided -3)
+set_tests_properties(porositySplit_divided_3D_corner PROPERTIES LABELS case TIMEOUT 120)
 add_test(NAME porositySplit_centreCell_jumps
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/porositySplit/run -m centreCell)
 set_tests_properties(porositySplit_divided_exact_continuous PROPERTIES LABELS case TIMEOUT 120)

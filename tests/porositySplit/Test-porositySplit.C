@@ -8,7 +8,9 @@ Application
 Description
     Verifies a porosity model's split of a sphere over the cells of the
     2D slab mesh in this folder (4 x 2 cells of 2 mm, walls at y = 0 and
-    4 mm, cyclic in x), for a grain of radius 0.3 mm in the mid-plane:
+    4 mm, cyclic in x), for a grain of radius 0.3 mm in the mid-plane, or
+    on its 3D variant (blockMeshDict3D: 3 mm deep in 2 cells, cyclic in z
+    too), through cell edges and a 3D cell corner:
       - against an independent integration of the sphere's thickness
         2 sqrt(r^2 - x^2 - y^2) over each cell's box (midpoint rule,
         N x N points per cell, periodic images across the cyclic seam), at points
@@ -37,27 +39,43 @@ namespace
 const scalar r = 0.3e-3;
 const scalar zMid = 0.3e-3;
 const scalar Lx = 8e-3;
+//- The 3D mesh's depth (cyclic front and back), 0 for the 2D slab
+scalar depth3D(const fvMesh& mesh)
+{
+    return mesh.nSolutionD() == 3 ? mesh.bounds().span().z() : 0;
+}
 
-//- Volume of the sphere at (cx, cy) in each cell's box (and its periodic
-//  images at +-Lx): the midpoint rule on N x N points over the part of
-//  the box within the sphere's bounding square, so no integration cell
-//  straddles a mesh face (what lies beyond walls is not counted)
+//- Volume of the sphere centred at x in each cell's box (and its periodic
+//  images, +-Lx and, in 3D, +-Lz): the midpoint rule on N x N points in
+//  (x, y) over the part of the box within the sphere's bounding square,
+//  so no integration cell straddles a mesh face, of the sphere's chord
+//  along z (within the box in 3D; the 2D slab holds the whole sphere).
+//  What lies beyond walls is not counted.
 scalarField referenceSplit
 (
-    const fvMesh& mesh, const List<boundBox>& boxes, scalar cx, scalar cy,
-    label N
+    const fvMesh& mesh, const List<boundBox>& boxes, const point& x,
+    label N, scalar Lz
 )
 {
+    const bool threeD = mesh.nSolutionD() == 3;
     scalarField vol(mesh.nCells(), Zero);
+    const scalar cx = x.x(), cy = x.y(), cz = x.z();
+    const List<scalar> zShifts
+    (
+        threeD ? List<scalar>({-Lz, scalar(0), Lz}) : List<scalar>(1, Zero)
+    );
     forAll(boxes, c)
     {
-        for (const scalar shift : {-Lx, scalar(0), Lx})
+        for (const scalar sx : {-Lx, scalar(0), Lx})
+        for (const scalar sz : zShifts)
         {
-            const scalar x0 = max(boxes[c].min().x() + shift, cx - r);
-            const scalar x1 = min(boxes[c].max().x() + shift, cx + r);
+            const scalar x0 = max(boxes[c].min().x() + sx, cx - r);
+            const scalar x1 = min(boxes[c].max().x() + sx, cx + r);
             const scalar y0 = max(boxes[c].min().y(), cy - r);
             const scalar y1 = min(boxes[c].max().y(), cy + r);
+            const scalar z0 = boxes[c].min().z() + sz, z1 = boxes[c].max().z() + sz;
             if (x1 <= x0 || y1 <= y0) continue;
+            if (threeD && (z1 <= cz - r || z0 >= cz + r)) continue;
             const scalar hx = (x1 - x0)/N, hy = (y1 - y0)/N;
             for (label i = 0; i < N; ++i)
             {
@@ -66,7 +84,12 @@ scalarField referenceSplit
                 {
                     const scalar dy = y0 + (j + 0.5)*hy - cy;
                     const scalar q = r*r - dx*dx - dy*dy;
-                    if (q > 0) vol[c] += 2*std::sqrt(q)*hx*hy;
+                    if (q <= 0) continue;
+                    const scalar h = std::sqrt(q);
+                    const scalar len = threeD
+                      ? max(scalar(0), min(cz + h, z1) - max(cz - h, z0))
+                      : 2*h;
+                    vol[c] += len*hx*hy;
                 }
             }
         }
@@ -107,6 +130,8 @@ int main(int argc, char *argv[])
     }
 
     const scalar V = 4.0/3.0*constant::mathematical::pi*r*r*r;
+    const scalar Lz = depth3D(mesh);
+    const bool threeD = Lz > 0;
     bool ok = true;
 
     auto splitAt = [&](const point& x, label seed)
@@ -126,19 +151,25 @@ int main(int argc, char *argv[])
 
     // Against the integration: along the corner path and at the seam
     {
+        // 2D: through the edge at (4, 2) mm; 3D (cells 2 x 2 x 1.5 mm):
+        // through the corner at (4, 2, 1.5) mm and across both seams
         List<point> at;
         for (label k = 0; k <= 8; ++k)
         {
             const scalar s = k/8.0;
-            at.append(point((3.6 + 0.8*s)*1e-3, (1.6 + 0.8*s)*1e-3, zMid));
+            at.append(point
+            (
+                (3.6 + 0.8*s)*1e-3, (1.6 + 0.8*s)*1e-3,
+                threeD ? (1.1 + 0.8*s)*1e-3 : zMid
+            ));
         }
-        at.append(point(0.1e-3, 1.0e-3, zMid));   // across the cyclic seam
-        at.append(point(7.95e-3, 2.1e-3, zMid));  // seam and internal face
+        at.append(point(0.1e-3, 1.0e-3, threeD ? 0.75e-3 : zMid));   // x seam
+        at.append(point(7.95e-3, 2.1e-3, threeD ? 0.1e-3 : zMid));   // seams and face
         scalar worst = 0;
         for (const point& x : at)
         {
             const scalarField vol(splitAt(x, -1));
-            const scalarField ref(referenceSplit(mesh, boxes, x.x(), x.y(), N));
+            const scalarField ref(referenceSplit(mesh, boxes, x, N, Lz));
             const scalar err = max(mag(vol - ref))/V;
             worst = max(worst, err);
             Info<< "split at " << x << ": largest difference from the integration "
@@ -156,11 +187,13 @@ int main(int argc, char *argv[])
 
     // Conservation and continuity along two paths
     const scalar pi = constant::mathematical::pi;
+    const scalar z0 = threeD ? 0.7e-3 : zMid, z1 = threeD ? 2.3e-3 : zMid;
+    const scalar zs0 = threeD ? 2.8e-3 : zMid, zs1 = threeD ? 3.2e-3 : zMid;
     const List<Pair<point>> paths
     ({
-        Pair<point>(point(3.0e-3, 1.2e-3, zMid), point(5.0e-3, 2.8e-3, zMid)),
-        Pair<point>(point(3.0e-3, 0.2e-3, zMid), point(5.0e-3, 0.2e-3, zMid)),
-        Pair<point>(point(7.0e-3, 1.9e-3, zMid), point(9.0e-3, 2.3e-3, zMid))
+        Pair<point>(point(3.0e-3, 1.2e-3, z0), point(5.0e-3, 2.8e-3, z1)),
+        Pair<point>(point(3.0e-3, 0.2e-3, z0), point(5.0e-3, 0.2e-3, z1)),
+        Pair<point>(point(7.0e-3, 1.9e-3, zs0), point(9.0e-3, 2.3e-3, zs1))
     });
     const List<word> names({"through a corner", "along a wall", "across the seam"});
     forAll(paths, p)
@@ -173,6 +206,7 @@ int main(int argc, char *argv[])
         {
             point x = paths[p].first() + k*step;
             x.x() -= Lx*std::floor(x.x()/Lx);
+            if (threeD) x.z() -= Lz*std::floor(x.z()/Lz);
             seed = search.findCell(x, seed, false);
             const scalarField vol(splitAt(x, seed));
             worstSum = max(worstSum, mag(sum(vol) - V)/V);

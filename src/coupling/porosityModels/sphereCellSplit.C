@@ -118,6 +118,41 @@ Foam::scalar Foam::slurry::sphereCellSplit::wedgeVolume
 }
 
 
+Foam::scalar Foam::slurry::sphereCellSplit::cornerVolume
+(
+    scalar r, scalar a, scalar b, scalar c
+)
+{
+    // Slices s in (a, sMax) of the part t > b, w > c of a disc of radius
+    // rho = sqrt(r^2 - s^2): the quarter-plane area in closed form
+    a = max(a, scalar(0));
+    b = max(b, scalar(0));
+    c = max(c, scalar(0));
+    const scalar sMax2 = r*r - b*b - c*c;
+    if (sMax2 <= a*a) return 0;
+    const scalar sMax = std::sqrt(sMax2);
+    const scalar L = sMax - a;
+    const GaussRule& g = gauss();
+    scalar sum = 0;
+    for (int i = 0; i < nGauss; ++i)
+    {
+        const scalar u = g.x[i];
+        const scalar s = sMax - L*u*u;
+        const scalar rho2 = max(r*r - s*s, scalar(0));
+        const scalar t1 = std::sqrt(max(rho2 - c*c, scalar(0)));
+        if (t1 <= b) continue;
+        const scalar rho = std::sqrt(rho2);
+        auto F = [&](scalar t)
+        {
+            return 0.5*(t*std::sqrt(max(rho2 - t*t, scalar(0)))
+                 + rho2*std::asin(min(t/rho, scalar(1)))) - c*t;
+        };
+        sum += g.w[i]*2*L*u*(F(t1) - F(b));
+    }
+    return sum;
+}
+
+
 Foam::slurry::sphereCellSplit::sphereCellSplit(const fvMesh& mesh)
 :
     mesh_(mesh),
@@ -230,20 +265,6 @@ bool Foam::slurry::sphereCellSplit::split
               : wedgeVolume(r, cut[i].n, cut[i].d, cut[j].n, cut[j].d);
         }
     }
-    for (label i = 0; i < nCut; ++i)
-    for (label j = i + 1; j < nCut; ++j)
-    for (label k = j + 1; k < nCut; ++k)
-    {
-        if
-        (
-            wedge[i][j] > 0 && wedge[i][k] > 0 && wedge[j][k] > 0
-         && sqr(cut[i].d) + sqr(cut[j].d) + sqr(cut[k].d) < r*r
-        )
-        {
-            return false;
-        }
-    }
-
     // Where each part goes; beyond a wall or open boundary it stays in the
     // domain, with the cell on this side of the other face at an edge
     FixedList<label, 6> dest;
@@ -273,6 +294,39 @@ bool Foam::slurry::sphereCellSplit::split
         }
     }
 
+    // Parts beyond three faces (a corner of a 3D cell): perpendicular
+    // faces only, in the cell across the third face from the diagonal
+    struct corner { label i, j, k; scalar volume; label cell; };
+    FixedList<corner, 8> corners;
+    label nCorners = 0;
+    for (label i = 0; i < nCut; ++i)
+    for (label j = i + 1; j < nCut; ++j)
+    for (label k = j + 1; k < nCut; ++k)
+    {
+        if (wedge[i][j] <= 0 || wedge[i][k] <= 0 || wedge[j][k] <= 0) continue;
+        if (sqr(cut[i].d) + sqr(cut[j].d) + sqr(cut[k].d) >= r*r) continue;
+        const scalar tol = 1e-9;
+        if
+        (
+            mag(cut[i].n & cut[j].n) > tol || mag(cut[i].n & cut[k].n) > tol
+         || mag(cut[j].n & cut[k].n) > tol || nCorners == corners.size()
+        )
+        {
+            return false;
+        }
+        label cell = diagonal[i][j];
+        if (cut[k].dest >= 0)
+        {
+            bool found = false;
+            const label t = acrossCoplanar(cell, cut[k].face, c, found);
+            if (!found) return false;
+            if (t >= 0) cell = t;
+        }
+        corners[nCorners++] =
+            corner{i, j, k, cornerVolume(r, cut[i].d, cut[j].d, cut[k].d), cell};
+    }
+
+    // Inclusion-exclusion over the parts beyond one, two and three faces
     scalar inside = V;
     for (label i = 0; i < nCut; ++i)
     {
@@ -290,6 +344,18 @@ bool Foam::slurry::sphereCellSplit::split
             volume[dest[j]] -= wedge[i][j];
             volume[diagonal[i][j]] += wedge[i][j];
         }
+    }
+    for (label q = 0; q < nCorners; ++q)
+    {
+        const corner& t = corners[q];
+        inside -= t.volume;
+        volume[dest[t.i]] += t.volume;
+        volume[dest[t.j]] += t.volume;
+        volume[dest[t.k]] += t.volume;
+        volume[diagonal[t.i][t.j]] -= t.volume;
+        volume[diagonal[t.i][t.k]] -= t.volume;
+        volume[diagonal[t.j][t.k]] -= t.volume;
+        volume[t.cell] += t.volume;
     }
     volume[c] += inside;
     return true;

@@ -10,7 +10,8 @@ Description
     cells across the faces it crosses: the cap beyond each crossed face
     (pi h^2 (3r - h)/3) goes to the cell across that face, the part beyond
     two crossed faces (a wedge, by a smooth quadrature) to the diagonal
-    cell, by inclusion-exclusion. The split is a smooth function of the
+    cell, and in 3D the part beyond three perpendicular faces (a corner)
+    to the cell across all three, by inclusion-exclusion. The split is a smooth function of the
     centre, so the porosity changes continuously as grains cross faces and
     d(porosity)/dt in the continuity equation carries no step-to-step
     spikes (a sampled split jumps by one sample's volume at a time; the
@@ -21,8 +22,8 @@ Description
     or 3D), across internal and cyclic faces. The caps beyond walls and
     other boundaries stay in the domain (with the centre cell, or the
     neighbour across the other face at an edge). Where these conditions
-    do not hold (cells thinner than the radius, three crossed faces with a
-    common part inside the sphere, faces split by refinement), split()
+    do not hold (cells thinner than the radius, three crossed faces that
+    are not perpendicular, faces split by refinement), split()
     returns false and the caller samples the sphere instead.
 
 SourceFiles
@@ -80,6 +81,10 @@ public:
     (
         scalar r, const vector& n1, scalar a, const vector& n2, scalar b
     );
+
+    //- Volume of the part of a sphere of radius r beyond three mutually
+    //  perpendicular planes at distances a, b, c from its centre
+    static scalar cornerVolume(scalar r, scalar a, scalar b, scalar c);
 };
 
 } // End namespace slurry
