@@ -378,7 +378,7 @@ def lubrication_pairs(rows):
 
 def fig_lubrication(pairs, out):
     fig, axes = plt.subplots(1, 4, figsize=(15, 4.2))
-    labels = [f"W{p[0]['W_mm']:g} {p[0]['dp_Pa']:g}Pa\ncv {p[0]['cv']:g}" for p in pairs]
+    labels = [f"{p[0]['W_mm']:g} mm\n{p[0]['dp_Pa']:g} Pa\ncv {p[0]['cv']:g}" for p in pairs]
     x = np.arange(len(pairs))
     for ax, key, title in zip(axes, ("ratio", "coordination_pp", "granular_temperature", "time_to_clog_s"),
                               ("sand/fluid velocity", "contacts per grain (2 pp / N)",
@@ -392,7 +392,7 @@ def fig_lubrication(pairs, out):
                     ax.text(xi + (k - 0.5) * 0.38, (0 if not math.isfinite(vi) else vi), "C", ha="center",
                             va="bottom", fontsize=8, color="tab:red")
         ax.set_xticks(x)
-        ax.set_xticklabels(labels, fontsize=6.5)
+        ax.set_xticklabels(labels, fontsize=6)
         ax.set_title(title, fontsize=9)
         if key == "granular_temperature":
             ax.set_yscale("symlog", linthresh=1e-6)
@@ -908,8 +908,8 @@ def report(rows, out, mode, csv_path, work=None):
     w("## Periodic segment against the full 0.5 m channel")
     w("")
     if fulls:
-        w("| W mm | dp Pa | cv | full: outcome, sand, fluid, ratio (t) | segment: outcome, sand, fluid, ratio (t) | sand, fluid difference |")
-        w("| --- | --- | --- | --- | --- | --- |")
+        w("| W mm | dp Pa | cv | full: outcome, sand, fluid, ratio (averaging window) | segment: outcome, sand, fluid, ratio (window) | full against segment, sand, fluid | in the full run's window: segment sand, fluid; full against it |")
+        w("| --- | --- | --- | --- | --- | --- | --- |")
         for f, p in fulls:
             def desc(r):
                 if r is None:
@@ -921,7 +921,15 @@ def report(rows, out, mode, csv_path, work=None):
                         f"({r['avg_from_s']:.2f}-{r['sim_time_s']:.2f} s)")
             diff = (f"{pct(f['sand_velocity'] / p['sand_velocity'] - 1)}, {pct(f['fluid_velocity'] / p['fluid_velocity'] - 1)}"
                     if p is not None and f["ok"] and p["ok"] and p["sand_velocity"] > 0 else "-")
-            w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} |")
+            same = "-"
+            s = read_series(work, p["name"]) if p is not None and p["ok"] and f["ok"] else None
+            if s is not None:
+                m = (s[0] >= f["avg_from_s"] - 1e-9) & (s[0] <= f["sim_time_s"] + 1e-9)
+                if m.any():
+                    ss, sf = s[1][m].mean(), s[2][m].mean()
+                    same = (f"segment {ss:.3f}, {sf:.3f}: full {pct(f['sand_velocity'] / ss - 1)}, "
+                            f"{pct(f['fluid_velocity'] / sf - 1)}")
+            w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} | {same} |")
         w("")
         if full_plot:
             w("![full vs periodic](plots/full_vs_periodic.png)")
