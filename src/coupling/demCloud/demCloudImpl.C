@@ -676,10 +676,10 @@ void Foam::slurry::demCloudImpl<Dim>::reportExchange() const
             << mesh_.C()[couplingNumberCell_] << " (time " << mesh_.time().timeName()
             << ") is above " << couplingNumberLimit << ":" << nl
             << "    the fluid step is not short against the fluid's drag"
-            << " relaxation time, and the staggered exchange (grains see the"
-            << " fluid velocity of the start of the step) biases the mean"
-            << " velocities: +3 to +7 % at 0.07, +27 % at 0.14 on the 4 mm"
-            << " periodic segment." << nl
+            << " relaxation time, and the splitting of the exchange (the DEM"
+            << " substeps see the fluid of the start of the step) biases the"
+            << " mean velocities: +4 % at 0.07 and +19 % at 0.14 on the 4 mm"
+            << " periodic segment (tests/benchmarks/pareto)." << nl
             << "    Reduce deltaT in system/controlDict to at most "
             << mesh_.time().deltaTValue()*0.5*couplingNumberLimit/couplingNumber_
             << " s (keeping the DEM step: nSubsteps in constant/couplingProperties"
