@@ -378,7 +378,7 @@ def lubrication_pairs(rows):
 
 def fig_lubrication(pairs, out):
     fig, axes = plt.subplots(1, 4, figsize=(15, 4.2))
-    labels = [f"W{p[0]['W_mm']:g} {p[0]['dp_Pa']:g}Pa\ncv {p[0]['cv']:g}" for p in pairs]
+    labels = [f"{p[0]['W_mm']:g} mm\n{p[0]['dp_Pa']:g} Pa\ncv {p[0]['cv']:g}" for p in pairs]
     x = np.arange(len(pairs))
     for ax, key, title in zip(axes, ("ratio", "coordination_pp", "granular_temperature", "time_to_clog_s"),
                               ("sand/fluid velocity", "contacts per grain (2 pp / N)",
@@ -392,7 +392,7 @@ def fig_lubrication(pairs, out):
                     ax.text(xi + (k - 0.5) * 0.38, (0 if not math.isfinite(vi) else vi), "C", ha="center",
                             va="bottom", fontsize=8, color="tab:red")
         ax.set_xticks(x)
-        ax.set_xticklabels(labels, fontsize=6.5)
+        ax.set_xticklabels(labels, fontsize=6)
         ax.set_title(title, fontsize=9)
         if key == "granular_temperature":
             ax.set_yscale("symlog", linthresh=1e-6)
@@ -826,8 +826,33 @@ def report(rows, out, mode, csv_path, work=None):
             w(f"- W {W:g} mm: n' (sand) {ns[0]:.2f} at cv {cvs[0]:g} to {ns[-1]:.2f} at {cvs[-1]:g}, linear trend "
               f"{slope:+.2f} per unit cv ({'falls' if slope < 0 else 'rises'}){lowhi}; K' of the sand / K' of the "
               f"fluid {min(kr):.2f}-{max(kr):.2f} (one slurry would need 1).")
-    w("- Verdict: the two phases give different K' whenever the ratio is below 1, as the reference says; the "
-      "n' trend is stated above per width and compared with 'falls with concentration'.")
+    below = sorted({(k[0], k[1]) for k, v in kn.items() if k[2] == "fluid" and v[0] < MU / 1.5})
+    if below:
+        w("- K' of the fluid below clear water's on the same mesh (" + ", ".join(f"W {a:g} mm cv {b:g}" for a, b in below)
+          + "): there the mean interstitial water velocity exceeds clear water's at the same gradient, the "
+          "oddity README notes for the 2 mm channel (\"Noticed, not yet explained\").")
+    trends, kratios = [], []
+    for W in Ws:
+        for phase in ("sand", "fluid"):
+            pts = sorted((k[1], v[1]) for k, v in kn.items() if k[0] == W and k[2] == phase)
+            if len(pts) >= 3:
+                trends.append((W, phase, np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)[0]))
+        for k, v in kn.items():
+            if k[0] == W and k[2] == "sand" and (W, k[1], "fluid") in kn:
+                kratios.append(v[0] / kn[(W, k[1], "fluid")][0])
+    if trends or kratios:
+        fall = [x for x in trends if x[2] < 0]
+        rat = [r["ratio"] for r in rows if r["flowing"] and r["kind"] == "periodic" and r["lub"]]
+        w("- Verdict: one equivalent slurry fails: at the same wall stress the sand's nominal shear rate is the "
+          f"fluid's times the velocity ratio ({min(rat):.2f}-{max(rat):.2f} over the flowing cases), so the two "
+          "phases give different (K', n') pairs (K' is compared only where n' is close; its unit is Pa s^n'): "
+          "**agrees**. "
+          "n' falls with concentration: " + ("**agrees**" if trends and len(fall) == len(trends) else
+                                            "**partly**" if fall else "**differs**" if trends else "not enough cv")
+          + (" (" + "; ".join(f"W {W:g} mm {ph}: {s:+.2f} per unit cv" for W, ph, s in trends) + ", over the cv "
+             "with >= 3 flowing pressures)" if trends else "") + ".")
+    else:
+        w("- Verdict: no cv flowed at 3 or more pressures; K' and n' not fitted.")
     w("")
 
     # ---- finding 5
@@ -883,8 +908,8 @@ def report(rows, out, mode, csv_path, work=None):
     w("## Periodic segment against the full 0.5 m channel")
     w("")
     if fulls:
-        w("| W mm | dp Pa | cv | full: outcome, sand, fluid, ratio (t) | segment: outcome, sand, fluid, ratio (t) | sand, fluid difference |")
-        w("| --- | --- | --- | --- | --- | --- |")
+        w("| W mm | dp Pa | cv | full: outcome, sand, fluid, ratio (averaging window) | segment: outcome, sand, fluid, ratio (window) | full against segment, sand, fluid | in the full run's window: segment sand, fluid; full against it |")
+        w("| --- | --- | --- | --- | --- | --- | --- |")
         for f, p in fulls:
             def desc(r):
                 if r is None:
@@ -896,7 +921,15 @@ def report(rows, out, mode, csv_path, work=None):
                         f"({r['avg_from_s']:.2f}-{r['sim_time_s']:.2f} s)")
             diff = (f"{pct(f['sand_velocity'] / p['sand_velocity'] - 1)}, {pct(f['fluid_velocity'] / p['fluid_velocity'] - 1)}"
                     if p is not None and f["ok"] and p["ok"] and p["sand_velocity"] > 0 else "-")
-            w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} |")
+            same = "-"
+            s = read_series(work, p["name"]) if p is not None and p["ok"] and f["ok"] else None
+            if s is not None:
+                m = (s[0] >= f["avg_from_s"] - 1e-9) & (s[0] <= f["sim_time_s"] + 1e-9)
+                if m.any():
+                    ss, sf = s[1][m].mean(), s[2][m].mean()
+                    same = (f"segment {ss:.3f}, {sf:.3f}: full {pct(f['sand_velocity'] / ss - 1)}, "
+                            f"{pct(f['fluid_velocity'] / sf - 1)}")
+            w(f"| {f['W_mm']:g} | {f['dp_Pa']:g} | {f['cv']:g} | {desc(f)} | {desc(p)} | {diff} | {same} |")
         w("")
         if full_plot:
             w("![full vs periodic](plots/full_vs_periodic.png)")
