@@ -79,6 +79,16 @@ void System<Dim>::forEachListedPair(Visit&& visit) const
 }
 
 template<int Dim>
+bool System<Dim>::touchesWall(std::size_t i, std::size_t wall) const
+{
+    // at the particle's wrapped position, as the wall force sees it
+    Vector x = particles_.position[i];
+    box_.wrap(x);
+    const Vector q = closestPoint(config_.walls[wall], x);
+    return (x - q).squaredNorm() < particles_.radius[i]*particles_.radius[i];
+}
+
+template<int Dim>
 std::vector<int> System<Dim>::contactsPerParticle() const
 {
     std::vector<int> count(size(), 0);
@@ -87,11 +97,7 @@ std::vector<int> System<Dim>::contactsPerParticle() const
     forEachListedPair([&](Index i, Index j) {
         if (j >= n)
         {
-            // a wall (index ~j), at the particle's wrapped position
-            Vector x = p.position[i];
-            box_.wrap(x);
-            const Vector q = closestPoint(config_.walls[~Index(0) - j], x);
-            if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++count[i];
+            if (touchesWall(i, ~Index(0) - j)) ++count[i];
             return;
         }
         const double touch = p.radius[i] + p.radius[j];
@@ -115,10 +121,7 @@ ContactCounts System<Dim>::contactCounts() const
     forEachListedPair([&](Index i, Index j) {
         if (j >= n)
         {
-            Vector x = p.position[i];
-            box_.wrap(x);
-            const Vector q = closestPoint(config_.walls[~Index(0) - j], x);
-            if ((x - q).squaredNorm() < p.radius[i]*p.radius[i]) ++counts.particleWall;
+            if (touchesWall(i, ~Index(0) - j)) ++counts.particleWall;
             return;
         }
         const bool ghostI = i >= size(), ghostJ = j >= size();

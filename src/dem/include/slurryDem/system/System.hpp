@@ -208,6 +208,8 @@ private:
     // pair as j = ~0 - wall index), also after add/remove since
     template<class Visit>
     void forEachListedPair(Visit&& visit) const;
+    // Particle i overlaps wall piece `wall`
+    bool touchesWall(std::size_t i, std::size_t wall) const;
 };
 
 } // namespace slurry::dem
