@@ -124,6 +124,24 @@ foreach(row lubricationGapToZero cellsSmallerThanGrains largeFluidStep
     slurry_case_test(stability_${row} stability/run ${row})
 endforeach()
 
+# Parallel runs (mpirun -np 2, decomposePar simple along x) against serial:
+# counts exact, positions to 1e-9 m over 30-40 fluid steps (round-off
+# measured 1e-12 to 2e-11 m; a single wrong contact substep moves a grain
+# ~5e-8 m); porosity of moving grains to 2e-7 (a grain across a face moved
+# by 1e-9 m changes its cell's porosity by pi a^2 1e-9 m / V_cell = 1.2e-7),
+# of frozen grains to 1e-12 (round-off); contact forces across the processor
+# boundary to 1e-12 (relative) after one fluid step, 1e-9 after four; restart in parallel and of the parallel
+# output serially
+slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f 2e-7)
+slurry_case_test(parallel_matches_serial_3d     parallel/run -m match3d -t 1e-9)
+slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divided -f 1e-12)
+slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
+slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
+slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
+# open inlet and outlet on different processors: counts exact every step,
+# outflow removed, or re-injected at the inlet by the other processor
+slurry_case_test(parallel_throughflow_removed   parallel/run -m throughflow -r false)
+slurry_case_test(parallel_throughflow_recycled  parallel/run -m throughflow -r true)
 # The reference study's driver (tutorials/study/Allrun): two tiny cases in a
 # temporary copy; CSV columns and rows, plots, REPORT.md sections, resume
 # (finished cases kept), a failing case recorded without stopping the other

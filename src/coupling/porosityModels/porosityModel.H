@@ -73,6 +73,42 @@ public:
         const meshSearch& search,
         scalarField& volume
     ) const = 0;
+
+
+    // Parallel runs: the same map in three collective steps, the owned
+    // particles' and the ghosts' (copies of particles owned by another
+    // processor, centre outside the local mesh) contributions apart; the
+    // result equals the serial map to round-off
+
+        //- Owned spheres (centre cells given): placed[i] returns the volume
+        //  accounted for (mapped here or sent across processor faces);
+        //  sample points outside the local mesh are left out. Default: the
+        //  serial map, every sphere placed whole
+        virtual void splitOwned
+        (
+            const UList<point>& centres,
+            const UList<scalar>& radii,
+            const labelUList& cells,
+            const meshSearch& search,
+            scalarField& volume,
+            scalarList& placed
+        ) const;
+
+        //- Ghost spheres their owner did not place whole: the parts inside
+        //  local cells (placed[i] returns them). Default: nothing
+        virtual void sampleGhosts
+        (
+            const UList<point>& centres,
+            const UList<scalar>& radii,
+            const meshSearch& search,
+            scalarField& volume,
+            scalarList& placed
+        ) const;
+
+        //- After all contributions (ownedRadii: this processor's owned
+        //  particles): smoothing. Default: nothing
+        virtual void finish(const UList<scalar>& ownedRadii, scalarField& volume) const
+        {}
 };
 
 } // End namespace slurry

@@ -13,6 +13,8 @@ Description
 #include "volFields.H"
 #include "fvcLaplacian.H"
 #include "zeroGradientFvPatchFields.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
 #include "mathematicalConstants.H"
 
 namespace Foam
@@ -118,11 +120,90 @@ public:
                 volume[c >= 0 ? c : cells[i]] += w;
             }
         }
+        warnSampled(nSampled, radii.size());
+    }
+
+    //- Parallel: owned spheres, the exact split with the parts across
+    //  processor faces delivered to the cells on the other side; sampled
+    //  spheres place only their points in local cells
+    void owned
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume, scalarList& placed
+    ) const
+    {
+        volume = 0;
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        scalarField remote(mesh_.nBoundaryFaces(), Zero);
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            placed[i] = sphereVolume(radii[i]);
+            if (exact_.split(centres[i], radii[i], cells[i], volume, &remote)) continue;
+            ++nSampled;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            placed[i] = 0;
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, cells[i], false);
+                if (c < 0) continue;
+                volume[c] += w;
+                placed[i] += w;
+            }
+        }
+        // What went across processor faces to the cells there
+        syncTools::swapBoundaryFaceList(mesh_, remote);
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            if (!isA<processorPolyPatch>(pp)) continue;
+            forAll(pp, k)
+            {
+                volume[pp.faceCells()[k]] += remote[pp.start() - mesh_.nInternalFaces() + k];
+            }
+        }
+        warnSampled(returnReduce(nSampled, sumOp<label>()), returnReduce(radii.size(), sumOp<label>()));
+    }
+
+    //- Parallel: ghosts' sample points in local cells
+    void ghosts
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const meshSearch& search, scalarField& volume, scalarList& placed
+    ) const
+    {
+        const bool twoD = mesh_.nSolutionD() == 2;
+        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
+        const boundBox local(mesh_.points(), false);
+        forAll(radii, i)
+        {
+            placed[i] = 0;
+            vector d = local.nearest(centres[i]) - centres[i];
+            if (twoD) d[emptyDir] = 0;
+            if (mag(d) >= radii[i]) continue;
+            const scalar w = sphereVolume(radii[i])/samples_.size();
+            for (const vector& o : samples_)
+            {
+                point x = centres[i] + radii[i]*o;
+                if (twoD) x[emptyDir] = centres[i][emptyDir];
+                const label c = search.findCell(x, -1, true);
+                if (c < 0) continue;
+                volume[c] += w;
+                placed[i] += w;
+            }
+        }
+    }
+
+    void warnSampled(label nSampled, label n) const
+    {
         if (nSampled && !warned_)
         {
             warned_ = true;
             WarningInFunction
-                << nSampled << " of " << radii.size() << " particles are split"
+                << nSampled << " of " << n << " particles are split"
                 << " over cells by sample points, not exactly: their cells are"
                 << " thinner than the particle radius, or the mesh is not of"
                 << " hexahedra here. Their porosity changes in steps of one"
@@ -154,6 +235,25 @@ public:
     ) const
     {
         split_(centres, radii, cells, search, volume);
+    }
+
+    void splitOwned
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const labelUList& cells, const meshSearch& search,
+        scalarField& volume, scalarList& placed
+    ) const
+    {
+        split_.owned(centres, radii, cells, search, volume, placed);
+    }
+
+    void sampleGhosts
+    (
+        const UList<point>& centres, const UList<scalar>& radii,
+        const meshSearch& search, scalarField& volume, scalarList& placed
+    ) const
+    {
+        split_.ghosts(centres, radii, search, volume, placed);
     }
 };
 
@@ -215,7 +315,14 @@ public:
     ) const
     {
         divided::solidVolume(centres, radii, cells, search, volume);
-        if (radii.empty()) return;
+        finish(radii, volume);
+    }
+
+    void finish(const UList<scalar>& radii, scalarField& volume) const
+    {
+        // (parallel: the mean over all processors' particles, none may
+        // return before the collective steps below)
+        if (!returnReduce(radii.size(), sumOp<label>())) return;
 
         // Diffuse the solid fraction for a time T with D = 1, so that the
         // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
@@ -274,4 +381,32 @@ Foam::slurry::porosityModel::New
             << exit(FatalIOError);
     }
     return cstrIter()(couplingDict.optionalSubDict(modelType + "Coeffs"), mesh);
+}
+
+
+void Foam::slurry::porosityModel::splitOwned
+(
+    const UList<point>& centres,
+    const UList<scalar>& radii,
+    const labelUList& cells,
+    const meshSearch& search,
+    scalarField& volume,
+    scalarList& placed
+) const
+{
+    solidVolume(centres, radii, cells, search, volume);
+    forAll(radii, i) placed[i] = sphereVolume(radii[i]);
+}
+
+
+void Foam::slurry::porosityModel::sampleGhosts
+(
+    const UList<point>&,
+    const UList<scalar>& radii,
+    const meshSearch&,
+    scalarField&,
+    scalarList& placed
+) const
+{
+    forAll(radii, i) placed[i] = 0;
 }

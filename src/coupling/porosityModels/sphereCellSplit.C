@@ -5,6 +5,7 @@
 
 #include "sphereCellSplit.H"
 #include "cyclicPolyPatch.H"
+#include "processorPolyPatch.H"
 #include "mathematicalConstants.H"
 
 #include <array>
@@ -183,7 +184,10 @@ Foam::vector Foam::slurry::sphereCellSplit::outwardNormal
 }
 
 
-Foam::label Foam::slurry::sphereCellSplit::across(label facei, label celli) const
+Foam::label Foam::slurry::sphereCellSplit::across
+(
+    label facei, label celli, bool remote
+) const
 {
     if (mesh_.isInternalFace(facei))
     {
@@ -196,13 +200,14 @@ Foam::label Foam::slurry::sphereCellSplit::across(label facei, label celli) cons
         const cyclicPolyPatch& cpp = refCast<const cyclicPolyPatch>(pp);
         return cpp.neighbPatch().faceCells()[facei - pp.start()];
     }
+    if (remote && isA<processorPolyPatch>(pp)) return remoteCode(facei);
     return -1;
 }
 
 
 Foam::label Foam::slurry::sphereCellSplit::acrossCoplanar
 (
-    label n, label g, label c, bool& found
+    label n, label g, label c, bool& found, bool remote
 ) const
 {
     const vector ng(outwardNormal(g, c));
@@ -214,7 +219,7 @@ Foam::label Foam::slurry::sphereCellSplit::acrossCoplanar
         if ((nh & ng) < 1 - 1e-6) continue;
         if (mag((mesh_.faceCentres()[h] - xg) & ng) > tol) continue;
         found = true;
-        return across(h, n);
+        return across(h, n, remote);
     }
     found = false;
     return -1;
@@ -223,9 +228,15 @@ Foam::label Foam::slurry::sphereCellSplit::acrossCoplanar
 
 bool Foam::slurry::sphereCellSplit::split
 (
-    const point& x, scalar r, label c, scalarField& volume
+    const point& x, scalar r, label c, scalarField& volume, scalarField* remote
 ) const
 {
+    // Volume to a cell here, or across a processor face (parallel)
+    auto add = [&](label cell, scalar v)
+    {
+        if (cell >= 0) volume[cell] += v;
+        else (*remote)[-2 - cell] += v;
+    };
     struct crossed { label face; vector n; scalar d; label dest; };
     FixedList<crossed, 6> cut;
     label nCut = 0;
@@ -239,9 +250,10 @@ bool Foam::slurry::sphereCellSplit::split
         // Centre beyond a face of its own cell (non-convex cell) or more
         // crossed faces than a hexahedron has: not this method's mesh
         if (d < -1e-9*r || nCut == cut.size()) return false;
-        const label dest = across(f, c);
+        const label dest = across(f, c, remote != nullptr);
         // The cap must lie in the cell across the face
         if (dest >= 0 && thickness_[dest] < r - d) return false;
+        if (dest < -1 && thickness_[c] < r - d) return false;
         cut[nCut++] = crossed{f, n, max(d, scalar(0)), dest};
     }
 
@@ -268,24 +280,47 @@ bool Foam::slurry::sphereCellSplit::split
     // Where each part goes; beyond a wall or open boundary it stays in the
     // domain, with the cell on this side of the other face at an edge
     FixedList<label, 6> dest;
-    for (label i = 0; i < nCut; ++i) dest[i] = cut[i].dest >= 0 ? cut[i].dest : c;
+    for (label i = 0; i < nCut; ++i) dest[i] = cut[i].dest != -1 ? cut[i].dest : c;
     FixedList<FixedList<label, 6>, 6> diagonal;
     for (label i = 0; i < nCut; ++i)
     {
         for (label j = i + 1; j < nCut; ++j)
         {
             if (wedge[i][j] <= 0) continue;
-            if (cut[i].dest >= 0 && cut[j].dest >= 0)
+            const bool remoteI = cut[i].dest < -1, remoteJ = cut[j].dest < -1;
+            if (remoteI && remoteJ) return false;
+            if (remoteI || remoteJ)
+            {
+                // One face is a processor face: the diagonal cell is across
+                // the local neighbour's face coplanar with it (its cells
+                // beyond are not known here)
+                const label k = remoteI ? j : i, other = remoteI ? i : j;
+                if (cut[k].dest == -1)
+                {
+                    // a wall beyond face k: the part goes across the other
+                    diagonal[i][j] = cut[other].dest;
+                    continue;
+                }
+                bool found = false;
+                const label dk = acrossCoplanar(cut[k].dest, cut[other].face, c, found, true);
+                if (!found) return false;
+                diagonal[i][j] = dk != -1 ? dk : cut[k].dest;
+            }
+            else if (cut[i].dest >= 0 && cut[j].dest >= 0)
             {
                 bool foundI = false, foundJ = false;
-                const label di = acrossCoplanar(cut[i].dest, cut[j].face, c, foundI);
-                const label dj = acrossCoplanar(cut[j].dest, cut[i].face, c, foundJ);
+                const bool rem = remote != nullptr;
+                const label di = acrossCoplanar(cut[i].dest, cut[j].face, c, foundI, rem);
+                const label dj = acrossCoplanar(cut[j].dest, cut[i].face, c, foundJ, rem);
                 if (!foundI || !foundJ) return false;
-                // A wall beyond the neighbour keeps the part in it
-                const label ci = di >= 0 ? di : cut[i].dest;
-                const label cj = dj >= 0 ? dj : cut[j].dest;
+                // A wall beyond the neighbour keeps the part in it (-1); a
+                // diagonal cell across a processor face (< -1) is reached
+                // through two different faces: the same cell
+                const label ci = di != -1 ? di : cut[i].dest;
+                const label cj = dj != -1 ? dj : cut[j].dest;
                 if (di >= 0 && dj >= 0 && di != dj) return false;
-                diagonal[i][j] = di >= 0 ? di : (dj >= 0 ? dj : min(ci, cj));
+                if ((di >= 0 && dj < -1) || (di < -1 && dj >= 0)) return false;
+                diagonal[i][j] = di != -1 ? di : (dj != -1 ? dj : min(ci, cj));
             }
             else
             {
@@ -332,7 +367,7 @@ bool Foam::slurry::sphereCellSplit::split
     {
         const scalar cap = capVolume(r, cut[i].d);
         inside -= cap;
-        volume[dest[i]] += cap;
+        add(dest[i], cap);
     }
     for (label i = 0; i < nCut; ++i)
     {
@@ -340,9 +375,9 @@ bool Foam::slurry::sphereCellSplit::split
         {
             if (wedge[i][j] <= 0) continue;
             inside += wedge[i][j];
-            volume[dest[i]] -= wedge[i][j];
-            volume[dest[j]] -= wedge[i][j];
-            volume[diagonal[i][j]] += wedge[i][j];
+            add(dest[i], -wedge[i][j]);
+            add(dest[j], -wedge[i][j]);
+            add(diagonal[i][j], wedge[i][j]);
         }
     }
     for (label q = 0; q < nCorners; ++q)

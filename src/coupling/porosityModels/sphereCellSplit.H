@@ -52,8 +52,15 @@ class sphereCellSplit
     //- Twice the smallest distance from each cell centre to its faces
     scalarField thickness_;
 
-    //- Cell across face f from cell c, -1 for a non-coupled boundary face
-    label across(label facei, label celli) const;
+    //- Cell across face f from cell c, -1 for a non-coupled boundary face;
+    //  with remote (parallel runs) a processor face gives remoteCode(f)
+    label across(label facei, label celli, bool remote = false) const;
+
+    //- A cell on the other side of processor boundary face f
+    label remoteCode(label facei) const
+    {
+        return -2 - (facei - mesh_.nInternalFaces());
+    }
 
     //- Outward unit normal of face f of cell c
     vector outwardNormal(label facei, label celli) const;
@@ -61,15 +68,24 @@ class sphereCellSplit
     //- Cell across cell n's face coplanar with face g of another cell
     //  (same outward normal and plane), -1 if n has no such face; sets
     //  found false if n has no coplanar face at all
-    label acrossCoplanar(label n, label g, label c, bool& found) const;
+    label acrossCoplanar(label n, label g, label c, bool& found, bool remote = false) const;
 
 public:
 
     explicit sphereCellSplit(const fvMesh& mesh);
 
     //- Add the sphere (centre x, radius r, centre in cell c) to volume;
-    //  false (and nothing added) where the exact split does not apply
-    bool split(const point& x, scalar r, label c, scalarField& volume) const;
+    //  false (and nothing added) where the exact split does not apply.
+    //  Parallel runs pass remote (one entry per boundary face): the parts
+    //  across processor faces are added there, for the cell on the other
+    //  side (the processor across is assumed to have cells as thick as c;
+    //  parts beyond two processor faces or needing the other side's cell
+    //  faces are not split exactly: false)
+    bool split
+    (
+        const point& x, scalar r, label c, scalarField& volume,
+        scalarField* remote = nullptr
+    ) const;
 
     //- Volume of the cap of a sphere of radius r beyond a plane at
     //  distance d from its centre (0 <= d <= r)
