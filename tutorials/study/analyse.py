@@ -21,7 +21,8 @@ import matplotlib.ticker  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
 sys.path.insert(0, HERE)
-from study import CV_GRID, DP_GRID, DP_LIMIT, REF_LENGTH, SEGMENT  # noqa: E402
+from study import (AFTER_STEADY, AVG_TIME, CV_GRID, DP_GRID, DP_LIMIT, JAM_RATIO, JAM_TIME,  # noqa: E402
+                   MIN_TIME, REF_LENGTH, SEGMENT)
 
 MU = 1e-3  # replaced by the tutorials' nu * rho in main()
 REFERENCE_LIMIT = {2.0: 0.14, 4.0: 0.39}
@@ -228,12 +229,15 @@ def fig_ratio_vs_dp(rows, out):
     save(fig, out, "ratio_vs_dp.png")
 
 
-def powerlaw_indices(rows):
+def powerlaw_indices(rows, ut_max=None, ut=math.nan):
     """(W, cv, phase) -> (K', n', R^2, points): tau_w = W dp / (2 L),
-    nominal shear rate 6 V / W (slot), fitted over the flowing pressures"""
+    nominal shear rate 6 V / W (slot), fitted over the flowing pressures
+    (with ut_max: only where the settling velocity ut is below ut_max
+    times the fluid velocity, the suspended regime)"""
     out = {}
     for W in widths(rows):
-        rs = [r for r in base_rows(rows, W) if r["flowing"]]
+        rs = [r for r in base_rows(rows, W) if r["flowing"]
+              and (ut_max is None or not math.isfinite(ut) or ut < ut_max * r["fluid_velocity"])]
         for cv in values(rs, "cv"):
             sel = [r for r in rs if r["cv"] == cv]
             tau = [W * 1e-3 * r["dp_Pa"] / (2 * REF_LENGTH) for r in sel]
@@ -584,12 +588,14 @@ def report(rows, out, mode, csv_path, work=None):
     w(f"- 2D: spheres with centres in the plane of a slab {par['depth']} m deep; cv = sphere volume / slab volume "
       "(the area fraction is 1.5 cv); the CSV has both.")
     w(f"- Velocities: {SEGMENT * 1e3:g} mm periodic segments driven by dp / {REF_LENGTH} m (the full channel's mean "
-      "gradient), started from rest, stopped 0.2 s after channelStats' steady state (two 0.2 s means within 2 %) "
-      "or at endTime (5 s at 4 mm, 4 s at 2 mm); means over the last 0.6 s. Sand velocity: mean over the grains; "
-      "fluid: porosity-weighted mean interstitial velocity.")
+      f"gradient), started from rest, stopped {AFTER_STEADY:g} s after channelStats' steady state (two 0.2 s means "
+      f"within 2 %; not before {MIN_TIME:g} s) or at endTime (5 s at 4 mm, 4 s at 2 mm); means over the last "
+      f"{AVG_TIME:g} s. Sand velocity: mean over the grains; fluid: porosity-weighted mean interstitial velocity.")
     w("- Clogging: channelStats' clog (sand flux through the section below 0.1 of its early value for 0.2 s; "
-      "`stopAtClog`), or the sand at rest from the start (ratio < 0.02). A case *flows* when it did not clog "
-      "and was not slowing by more than 5 % over its last 0.6 s.")
+      f"`stopAtClog`), or the sand at rest from the start (sand/fluid < {JAM_RATIO:g} for {JAM_TIME:g} s). A case "
+      "*flows at constant velocity* (the reference's criterion) when it did not clog, is not intermittent (no "
+      "steady state and the sand velocity fluctuating by more than 10 %) and not slowing by more than 5 % over "
+      "its averaging window; the CSV column `outcome` says which.")
     w("- Seeding: `seedParticles` (random sequential insertion) up to cv 0.36; denser (0.39, 0.49) by "
       "`densePack.py` (random overlapping centres pushed apart until no overlap), reported in the CSV column `seeding`.")
     w("")
@@ -753,7 +759,7 @@ def report(rows, out, mode, csv_path, work=None):
           f"{fmt(Lm['c50'])} | {min(Lm['n']) if Lm['n'] else 0}-{Lm['seeds']} | {probs} |")
     w("")
     for W in Ws:
-        by_dp = []
+        by_dp, lims = [], []
         for dp in values(base_rows(rows, W), "dp_Pa"):
             sel = sorted([r for r in base_rows(rows, W) if r["dp_Pa"] == dp and r["ok"]], key=lambda r: r["cv"])
             lo = None
@@ -763,9 +769,18 @@ def report(rows, out, mode, csv_path, work=None):
                 else:
                     break
             by_dp.append(f"{dp:g} Pa: {fmt(lo)}")
+            lims.append((dp, lo))
         if by_dp:
-            w(f"- W {W:g} mm, largest grid cv flowing with every lower cv flowing (seed 1), by pressure: "
-              + "; ".join(by_dp) + ".")
+            w(f"- W {W:g} mm, largest cv flowing with every lower cv flowing (seed 1, grid and bisection), by "
+              "pressure: " + "; ".join(by_dp) + ".")
+            hi_dp = [v for v in lims if v[0] >= DP_LIMIT and v[1] is not None]
+            lo_dp = [v for v in lims if v[0] < DP_LIMIT and v[1] is not None]
+            if hi_dp:
+                spread = max(v[1] for v in hi_dp) - min(v[1] for v in hi_dp)
+                w(f"  From {DP_LIMIT} Pa up it varies by {spread:.3f} in cv (little pressure dependence: "
+                  f"**{'agrees' if spread <= 0.05 else 'differs'}**)"
+                  + (f"; below, it drops to {min(v[1] for v in lo_dp):g} (the sand settles on the lower wall: "
+                     "finding 2)" if lo_dp and min(v[1] for v in lo_dp) < min(v[1] for v in hi_dp) else "") + ".")
     for W in Ws:
         Lm, ref = limits[W], REFERENCE_LIMIT.get(W)
         if ref is None:
@@ -784,6 +799,16 @@ def report(rows, out, mode, csv_path, work=None):
           + f"; {c50}. Verdict: **{'agrees' if inside else 'differs'}**"
           + ("" if inside else f" (the reference's limit is outside our transition [{Lm['lo']:g}, "
              f"{fmt(upper)}])") + ".")
+    lims_area = ", ".join(f"W {W:g} mm {1.5 * limits[W]['lo']:.2f}" for W in Ws if limits[W]["lo"] is not None)
+    if lims_area:
+        w(f"- Why ours may differ: our segments clog only near dense packing (as area fractions, 1.5 cv: {lims_area}; "
+          "random close packing of equal discs is about 0.82), by jamming of the whole pack rather than by arches "
+          "at W/d = 3.3; the reference's 2 mm limit 0.14 would be area fraction 0.21 in our convention (0.14 if "
+          "its cv was already an area fraction, PFC2D being 2D). Not tested here and candidates for the "
+          "difference: the reference's inlet (sand fed at a fixed concentration into a channel at rest) against "
+          "our segments started as a uniform random pack, discs against spheres in a slab, and its contact "
+          "parameters (not in DESIGN.md). Lubrication is not what keeps the 2 mm channel flowing: the lubrication-"
+          "off pairs at 2 mm flow as well (finding 5).")
     w(f"- A periodic segment is {SEGMENT * 1e3:g} mm of the {REF_LENGTH * 1e3:g} mm channel: if arches form "
       f"independently, a full channel clogs with probability 1 - (1 - p)^{REF_LENGTH / SEGMENT:g} within the same "
       "time, so the segments' limit is an upper bound for the full channel's (see the full-channel check below).")
@@ -806,6 +831,27 @@ def report(rows, out, mode, csv_path, work=None):
                 w(f"| {W:g} | {cv:g} | {s_[0]:.3g} | {s_[1]:.3f} | {f_[0]:.3g} | {f_[1]:.3f} | "
                   f"{s_[0] / f_[0]:.2f} | {s_[3]} |")
     w("")
+    ut = terminal_velocity(par)
+    kn_s = powerlaw_indices(rows, 0.3, ut)
+    if kn_s:
+        w(f"Suspended regime only (pressures where the settling velocity {ut:.3f} m/s is below 0.3 of the fluid "
+          "velocity; at lower pressures the sand rides on the lower wall, finding 2):")
+        w("")
+        w("| W mm | cv | n' sand | n' fluid | points |")
+        w("| --- | --- | --- | --- | --- |")
+        for (W, cv, ph), v in sorted(kn_s.items()):
+            if ph == "sand" and (W, cv, "fluid") in kn_s:
+                w(f"| {W:g} | {cv:g} | {v[1]:.3f} | {kn_s[(W, cv, 'fluid')][1]:.3f} | {v[3]} |")
+        w("")
+        for W in Ws:
+            pts = sorted((k[1], v[1]) for k, v in kn_s.items() if k[0] == W and k[2] == "sand")
+            if len(pts) >= 3:
+                sl = np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)[0]
+                w(f"- W {W:g} mm, suspended: n' (sand) {pts[0][1]:.2f} at cv {pts[0][0]:g} to {pts[-1][1]:.2f} at "
+                  f"{pts[-1][0]:g}, trend {sl:+.2f} per unit cv ({'falls' if sl < 0 else 'rises'}).")
+    w("- n' above 1 means the velocities grow less than linearly with the pressure: the drag's inertial part "
+      "(Ergun's 1.75 rho |U| / d, Wen-Yu's Cd at grain Reynolds numbers of tens to hundreds here) grows with the "
+      "slip, so the wall stress per unit velocity rises with pressure.")
     w(f"- Clear water on this mesh would give n' = 1, K' = mu/1.5 = {MU / 1.5:.3g} Pa s (the 2-cell mesh's 1.5 x "
       "Poiseuille velocity).")
     for W in Ws:
@@ -826,9 +872,10 @@ def report(rows, out, mode, csv_path, work=None):
             w(f"- W {W:g} mm: n' (sand) {ns[0]:.2f} at cv {cvs[0]:g} to {ns[-1]:.2f} at {cvs[-1]:g}, linear trend "
               f"{slope:+.2f} per unit cv ({'falls' if slope < 0 else 'rises'}){lowhi}; K' of the sand / K' of the "
               f"fluid {min(kr):.2f}-{max(kr):.2f} (one slurry would need 1).")
-    below = sorted({(k[0], k[1]) for k, v in kn.items() if k[2] == "fluid" and v[0] < MU / 1.5})
+    below = sorted({(k[0], k[1]) for k, v in kn.items() if k[2] == "fluid" and abs(v[1] - 1) < 0.1
+                    and v[0] < MU / 1.5})
     if below:
-        w("- K' of the fluid below clear water's on the same mesh (" + ", ".join(f"W {a:g} mm cv {b:g}" for a, b in below)
+        w("- K' of the fluid below clear water's on the same mesh, where n' is within 0.1 of 1 (" + ", ".join(f"W {a:g} mm cv {b:g}" for a, b in below)
           + "): there the mean interstitial water velocity exceeds clear water's at the same gradient, the "
           "oddity README notes for the 2 mm channel (\"Noticed, not yet explained\").")
     trends, kratios = [], []
