@@ -327,7 +327,7 @@ def fig_clog(rows, limits, out):
         if L["c50"] is not None:
             ax.axvline(L["c50"], color=c, ls="--", lw=1)
         if W in REFERENCE_LIMIT:
-            ax.plot([REFERENCE_LIMIT[W]], [0.0], "*", ms=13, color=c, mec="k",
+            ax.plot([REFERENCE_LIMIT[W]], [0.0], "*", ms=14, color=c, mec="k", zorder=5,
                     label=f"reference limit W {W:g} mm: {REFERENCE_LIMIT[W]}")
     ax.set_xlabel("cv")
     ax.set_ylabel(f"clog probability at {DP_LIMIT} Pa")
@@ -947,8 +947,16 @@ def report(rows, out, mode, csv_path, work=None):
         dsum = os.path.join(out, "plots", "dropTest.txt")
         if os.path.isfile(dsum):
             w("")
-            for line in open(dsum):
-                w("- " + line.strip())
+            lines = [l.strip() for l in open(dsum) if l.strip()]
+            for line in lines:
+                w("- " + line)
+            norebound = [float(m) for l in lines for m in re.findall(r"no rebound up to St ([0-9.eE+-]+)", l)]
+            top = [float(m) for l in lines for m in re.findall(r"at the largest St ([0-9.eE+-]+)", l)]
+            if norebound and top:
+                ok = min(norebound) >= 5 and min(top) > 0.5
+                w(f"- Verdict: restitution depends on impact velocity, no rebound at low Stokes number: "
+                  f"**{'agrees' if ok else 'differs'}** (no rebound up to St {min(norebound):g}, e/e_dry "
+                  f"{min(top):.2f}-{max(top):.2f} at St 1000; the experiments: no rebound below St of about 10).")
     w("")
 
     # ---- full vs periodic
