@@ -30,18 +30,6 @@ static scalar sphereVolume(scalar r)
 }
 
 //- All of each sphere's volume in the cell of its centre
-static void centreCellVolume
-(
-    const UList<scalar>& radii, const labelUList& cells, scalarField& volume
-)
-{
-    volume = 0;
-    forAll(radii, i)
-    {
-        volume[cells[i]] += sphereVolume(radii[i]);
-    }
-}
-
 class centreCell : public porosityModel
 {
 public:
@@ -54,7 +42,11 @@ public:
         const labelUList& cells, const meshSearch&, scalarField& volume
     ) const
     {
-        centreCellVolume(radii, cells, volume);
+        volume = 0;
+        forAll(radii, i)
+        {
+            volume[cells[i]] += sphereVolume(radii[i]);
+        }
     }
 };
 
@@ -81,120 +73,38 @@ static List<vector> sphereSamples()
 
 //- Each sphere split exactly over the cells it overlaps (sphereCellSplit),
 //  by sample points where the exact split does not apply
-class dividedVolume
+class divided : public porosityModel
 {
-    const fvMesh& mesh_;
     sphereCellSplit exact_;
     List<vector> samples_;
+    //- 2D: sample points are projected into the plane (the mesh is one
+    //  cell thick), so the sphere's volume is still split exactly
+    bool twoD_;
+    direction emptyDir_;
     mutable bool warned_;
 
-public:
-
-    explicit dividedVolume(const fvMesh& mesh)
-    :
-        mesh_(mesh), exact_(mesh), samples_(sphereSamples()), warned_(false)
-    {}
-
-    void operator()
+    //- Add the sample points of sphere (x, r) to the cells holding them,
+    //  searched from seed (-1: the tree); a point in no cell goes to
+    //  fallback, or nowhere if fallback is -1. Returns the volume added
+    scalar sample
     (
-        const UList<point>& centres, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch& search,
-        scalarField& volume
+        const point& x, scalar r, label seed, label fallback,
+        const meshSearch& search, scalarField& volume
     ) const
     {
-        volume = 0;
-        const bool twoD = mesh_.nSolutionD() == 2;
-        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
-        label nSampled = 0;
-        forAll(radii, i)
+        const scalar w = sphereVolume(r)/samples_.size();
+        scalar added = 0;
+        for (const vector& o : samples_)
         {
-            if (exact_.split(centres[i], radii[i], cells[i], volume)) continue;
-            ++nSampled;
-            const scalar w = sphereVolume(radii[i])/samples_.size();
-            for (const vector& o : samples_)
-            {
-                point x = centres[i] + radii[i]*o;
-                if (twoD) x[emptyDir] = centres[i][emptyDir];
-                const label c = search.findCell(x, cells[i], false);
-                // Points beyond walls or patches stay with the centre cell
-                volume[c >= 0 ? c : cells[i]] += w;
-            }
+            point y = x + r*o;
+            if (twoD_) y[emptyDir_] = x[emptyDir_];
+            label c = search.findCell(y, seed, seed < 0);
+            if (c < 0) c = fallback;
+            if (c < 0) continue;
+            volume[c] += w;
+            added += w;
         }
-        warnSampled(nSampled, radii.size());
-    }
-
-    //- Parallel: owned spheres, the exact split with the parts across
-    //  processor faces delivered to the cells on the other side; sampled
-    //  spheres place only their points in local cells
-    void owned
-    (
-        const UList<point>& centres, const UList<scalar>& radii,
-        const labelUList& cells, const meshSearch& search,
-        scalarField& volume, scalarList& placed
-    ) const
-    {
-        volume = 0;
-        const bool twoD = mesh_.nSolutionD() == 2;
-        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
-        scalarField remote(mesh_.nBoundaryFaces(), Zero);
-        label nSampled = 0;
-        forAll(radii, i)
-        {
-            placed[i] = sphereVolume(radii[i]);
-            if (exact_.split(centres[i], radii[i], cells[i], volume, &remote)) continue;
-            ++nSampled;
-            const scalar w = sphereVolume(radii[i])/samples_.size();
-            placed[i] = 0;
-            for (const vector& o : samples_)
-            {
-                point x = centres[i] + radii[i]*o;
-                if (twoD) x[emptyDir] = centres[i][emptyDir];
-                const label c = search.findCell(x, cells[i], false);
-                if (c < 0) continue;
-                volume[c] += w;
-                placed[i] += w;
-            }
-        }
-        // What went across processor faces to the cells there
-        syncTools::swapBoundaryFaceList(mesh_, remote);
-        for (const polyPatch& pp : mesh_.boundaryMesh())
-        {
-            if (!isA<processorPolyPatch>(pp)) continue;
-            forAll(pp, k)
-            {
-                volume[pp.faceCells()[k]] += remote[pp.start() - mesh_.nInternalFaces() + k];
-            }
-        }
-        warnSampled(returnReduce(nSampled, sumOp<label>()), returnReduce(radii.size(), sumOp<label>()));
-    }
-
-    //- Parallel: ghosts' sample points in local cells
-    void ghosts
-    (
-        const UList<point>& centres, const UList<scalar>& radii,
-        const meshSearch& search, scalarField& volume, scalarList& placed
-    ) const
-    {
-        const bool twoD = mesh_.nSolutionD() == 2;
-        const direction emptyDir = twoD ? findMin(mesh_.geometricD()) : 0;
-        const boundBox local(mesh_.points(), false);
-        forAll(radii, i)
-        {
-            placed[i] = 0;
-            vector d = local.nearest(centres[i]) - centres[i];
-            if (twoD) d[emptyDir] = 0;
-            if (mag(d) >= radii[i]) continue;
-            const scalar w = sphereVolume(radii[i])/samples_.size();
-            for (const vector& o : samples_)
-            {
-                point x = centres[i] + radii[i]*o;
-                if (twoD) x[emptyDir] = centres[i][emptyDir];
-                const label c = search.findCell(x, -1, true);
-                if (c < 0) continue;
-                volume[c] += w;
-                placed[i] += w;
-            }
-        }
+        return added;
     }
 
     void warnSampled(label nSampled, label n) const
@@ -212,19 +122,18 @@ public:
                 << " diffusion. (Reported once.)" << endl;
         }
     }
-};
-
-
-class divided : public porosityModel
-{
-    dividedVolume split_;
 
 public:
     TypeName("divided");
 
     divided(const dictionary&, const fvMesh& mesh)
     :
-        porosityModel(mesh), split_(mesh)
+        porosityModel(mesh),
+        exact_(mesh),
+        samples_(sphereSamples()),
+        twoD_(mesh.nSolutionD() == 2),
+        emptyDir_(twoD_ ? findMin(mesh.geometricD()) : 0),
+        warned_(false)
     {}
 
     void solidVolume
@@ -234,9 +143,21 @@ public:
         scalarField& volume
     ) const
     {
-        split_(centres, radii, cells, search, volume);
+        volume = 0;
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            if (exact_.split(centres[i], radii[i], cells[i], volume)) continue;
+            ++nSampled;
+            // Points beyond walls or patches stay with the centre cell
+            sample(centres[i], radii[i], cells[i], cells[i], search, volume);
+        }
+        warnSampled(nSampled, radii.size());
     }
 
+    //- Parallel: owned spheres, the exact split with the parts across
+    //  processor faces delivered to the cells on the other side; sampled
+    //  spheres place only their points in local cells
     void splitOwned
     (
         const UList<point>& centres, const UList<scalar>& radii,
@@ -244,16 +165,45 @@ public:
         scalarField& volume, scalarList& placed
     ) const
     {
-        split_.owned(centres, radii, cells, search, volume, placed);
+        volume = 0;
+        scalarField remote(mesh_.nBoundaryFaces(), Zero);
+        label nSampled = 0;
+        forAll(radii, i)
+        {
+            placed[i] = sphereVolume(radii[i]);
+            if (exact_.split(centres[i], radii[i], cells[i], volume, &remote)) continue;
+            ++nSampled;
+            placed[i] = sample(centres[i], radii[i], cells[i], -1, search, volume);
+        }
+        // What went across processor faces to the cells there
+        syncTools::swapBoundaryFaceList(mesh_, remote);
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            if (!isA<processorPolyPatch>(pp)) continue;
+            forAll(pp, k)
+            {
+                volume[pp.faceCells()[k]] += remote[pp.start() - mesh_.nInternalFaces() + k];
+            }
+        }
+        warnSampled(returnReduce(nSampled, sumOp<label>()), returnReduce(radii.size(), sumOp<label>()));
     }
 
+    //- Parallel: ghosts' sample points in local cells
     void sampleGhosts
     (
         const UList<point>& centres, const UList<scalar>& radii,
         const meshSearch& search, scalarField& volume, scalarList& placed
     ) const
     {
-        split_.ghosts(centres, radii, search, volume, placed);
+        const boundBox local(mesh_.points(), false);
+        forAll(radii, i)
+        {
+            placed[i] = 0;
+            vector d = local.nearest(centres[i]) - centres[i];
+            if (twoD_) d[emptyDir_] = 0;
+            if (mag(d) >= radii[i]) continue;
+            placed[i] = sample(centres[i], radii[i], -1, -1, search, volume);
+        }
     }
 };
 
