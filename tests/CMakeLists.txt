@@ -3,6 +3,9 @@
 #   unit tests of src/dem      -> tests/dem
 #   OpenFOAM case tests        -> tests/cases/<name>/run, registered below
 add_subdirectory(dem)
+# The pure C++ side is formatted by .clang-format (tests/format/run -i fixes)
+add_test(NAME format_cpp_side COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/run)
+set_tests_properties(format_cpp_side PROPERTIES LABELS gate TIMEOUT 120)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/dem/CMakeLists.txt)
     add_subdirectory(benchmarks/dem)
 endif()

@@ -24,7 +24,7 @@ TEST(ContactLaws, stiffnessFromCollisionTimeGivesThatCollisionTime)
     ContactSettings s;
     s.restitution = e;
     s.normalStiffness = linearStiffnessFromCollisionTime(tc, e, mEff);
-    EXPECT_NEAR(makeLinearNormal(s).collisionTime(mEff), tc, 1e-12*tc);
+    EXPECT_NEAR(makeLinearNormal(s).collisionTime(mEff), tc, 1e-12 * tc);
 }
 
 TEST(ContactLaws, linearLawIsSpringPlusDashpot)
@@ -35,9 +35,9 @@ TEST(ContactLaws, linearLawIsSpringPlusDashpot)
     const LinearNormal law = makeLinearNormal(s);
     const double m = 1.0e-3, beta = dampingFactorFromRestitution(0.5);
     const NormalResponse r = law(1.0e-5, 0.2, m, 1.0);
-    const double expected = 2.0e3*1.0e-5 + 2.0*beta*std::sqrt(m*2.0e3)*0.2;
-    EXPECT_NEAR(r.force, expected, 1e-12*expected);
-    EXPECT_NEAR(r.tangentialStiffness, 2.0e3*2.0/7.0, 1e-9);
+    const double expected = 2.0e3 * 1.0e-5 + 2.0 * beta * std::sqrt(m * 2.0e3) * 0.2;
+    EXPECT_NEAR(r.force, expected, 1e-12 * expected);
+    EXPECT_NEAR(r.tangentialStiffness, 2.0e3 * 2.0 / 7.0, 1e-9);
 }
 
 TEST(ContactLaws, hertzElasticForceIsFourThirdsEStarSqrtRDeltaToThreeHalves)
@@ -47,11 +47,11 @@ TEST(ContactLaws, hertzElasticForceIsFourThirdsEStarSqrtRDeltaToThreeHalves)
     const HertzNormal law = makeHertzNormal(s);
     const double R = 2.0e-4, d = 1.0e-7;
     const NormalResponse r = law(d, 0.3, 1.0e-6, R);
-    const double expected = 4.0/3.0*effectiveModulus(s)*std::sqrt(R)*std::pow(d, 1.5);
-    EXPECT_NEAR(r.force, expected, 1e-12*expected);
+    const double expected = 4.0 / 3.0 * effectiveModulus(s) * std::sqrt(R) * std::pow(d, 1.5);
+    EXPECT_NEAR(r.force, expected, 1e-12 * expected);
     // Mindlin: k_t = 8 G* sqrt(R d).
-    EXPECT_NEAR(r.tangentialStiffness, 8.0*effectiveShearModulus(s)*std::sqrt(R*d),
-                1e-12*r.tangentialStiffness);
+    EXPECT_NEAR(r.tangentialStiffness, 8.0 * effectiveShearModulus(s) * std::sqrt(R * d),
+                1e-12 * r.tangentialStiffness);
 }
 
 TEST(ContactLaws, coulombSpringSticksThenCapsAtFrictionLimit)
@@ -61,7 +61,7 @@ TEST(ContactLaws, coulombSpringSticksThenCapsAtFrictionLimit)
     double history = 0.0;
     // Small slip: spring force -k xi (no damping here), relative 1e-12.
     Vec2 f = friction.operator()<2>(history, n, Vec2(1.0e-3, 0.0), 1.0, 100.0, 0.0, 10.0);
-    EXPECT_NEAR(f.x(), -100.0*1.0e-3, 1e-12);
+    EXPECT_NEAR(f.x(), -100.0 * 1.0e-3, 1e-12);
     // Large slip: |F_t| = mu F_n exactly, stretch reset to mu F_n / k.
     f = friction.operator()<2>(history, n, Vec2(1.0, 0.0), 1.0, 100.0, 0.0, 10.0);
     EXPECT_NEAR(f.norm(), 4.0, 1e-12);
@@ -82,7 +82,7 @@ TEST(ContactLaws, lubricationForceIsReynoldsSqueezeHeldAtMinimumGap)
     const double mu = 1.0e-3, a = 3.0e-4, v = 0.1;
     const ApparentRadiusLubrication lubrication{mu, 0.0};
     const double hmin = 1.0e-7;
-    EXPECT_NEAR(lubrication(1.0e-6, v, a, hmin), 6.0*pi*mu*a*a*v/1.0e-6, 1e-12);
+    EXPECT_NEAR(lubrication(1.0e-6, v, a, hmin), 6.0 * pi * mu * a * a * v / 1.0e-6, 1e-12);
     EXPECT_DOUBLE_EQ(lubrication(1.0e-8, v, a, hmin), lubrication(hmin, v, a, hmin));
     EXPECT_DOUBLE_EQ(lubrication(-1.0e-8, v, a, hmin), lubrication(hmin, v, a, hmin));
     EXPECT_LT(lubrication(1.0e-6, -v, a, hmin), 0.0); // resists separation too
@@ -92,9 +92,9 @@ TEST(ContactLaws, elastohydrodynamicGapFollowsNijssenOttensPadding)
 {
     const double mu = 1.0e-3, Ystar = 3.7e10, R = 3.0e-4, v = 0.5;
     const ApparentRadiusLubrication lubrication{mu, elastohydrodynamicScale(mu, Ystar)};
-    const double expected = 0.37*std::pow(std::pow(mu*v/Ystar, 2)*R*R*R, 0.2);
+    const double expected = 0.37 * std::pow(std::pow(mu * v / Ystar, 2) * R * R * R, 0.2);
     // Tiny roughness: the film sets h_min (relative 1e-12).
-    EXPECT_NEAR(lubrication.minimumGap(1.0e-12, v, R), expected, 1e-12*expected);
+    EXPECT_NEAR(lubrication.minimumGap(1.0e-12, v, R), expected, 1e-12 * expected);
     // Rough surfaces: roughness wins.
-    EXPECT_DOUBLE_EQ(lubrication.minimumGap(10.0*expected, v, R), 10.0*expected);
+    EXPECT_DOUBLE_EQ(lubrication.minimumGap(10.0 * expected, v, R), 10.0 * expected);
 }

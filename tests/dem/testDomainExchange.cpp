@@ -21,8 +21,9 @@ using namespace slurry::dem::test;
 
 namespace {
 
-template<class DimConstant>
-class DomainExchangeTest : public ::testing::Test {};
+template <class DimConstant>
+class DomainExchangeTest : public ::testing::Test
+{};
 TYPED_TEST_SUITE(DomainExchangeTest, Dimensions);
 
 constexpr double a = 3.0e-4, density = 2650.0;
@@ -31,7 +32,7 @@ constexpr double a = 3.0e-4, density = 2650.0;
 
 // A ghost kept at -x, -v, same spin as owned particle 0 (its image through
 // the origin): the pair is the point-symmetric collision of two particles.
-template<int Dim>
+template <int Dim>
 class ImageExchange final : public DomainExchange<Dim>
 {
 public:
@@ -50,8 +51,8 @@ public:
         g.id = 1;
         g.radius = system.radii()[0];
         g.apparentRadius = system.apparentRadii()[0];
-        g.inverseMass = 1.0/system.particleMass(0);
-        g.inverseInertia = 1.0/sphereInertia(system.particleMass(0), g.radius);
+        g.inverseMass = 1.0 / system.particleMass(0);
+        g.inverseInertia = 1.0 / sphereInertia(system.particleMass(0), g.radius);
         g.state = image(system);
         ghosts.push_back(g);
         ++rebuilds;
@@ -74,7 +75,7 @@ private:
     }
 };
 
-template<int Dim>
+template <int Dim>
 SystemConfig<Dim> frictionalConfig()
 {
     SystemConfig<Dim> config;
@@ -82,7 +83,7 @@ SystemConfig<Dim> frictionalConfig()
     config.contact.restitution = 0.5;
     config.contact.frictionCoefficient = 0.4;
     config.contact.lubrication = false;
-    config.skin = 1e-4*a; // small: rebuilds during the contact
+    config.skin = 1e-4 * a; // small: rebuilds during the contact
     return config;
 }
 
@@ -93,12 +94,15 @@ TYPED_TEST(DomainExchangeTest, ghostTakesPartInContactsButIsNotIntegrated)
     // Oblique impact with spin: tangential history builds up and must
     // survive the rebuilds (by id, through the exchange)
     Vec<Dim> x0 = Vec<Dim>::Zero(), v0 = Vec<Dim>::Zero();
-    x0[0] = -1.05*a;
-    x0[1] = -0.4*a;
+    x0[0] = -1.05 * a;
+    x0[1] = -0.4 * a;
     v0[0] = 0.2;
     v0[1] = 0.05;
     Spin<Dim> w0;
-    if constexpr (Dim == 2) w0 = 30.0; else w0 = Vec3(10.0, -20.0, 30.0);
+    if constexpr (Dim == 2)
+        w0 = 30.0;
+    else
+        w0 = Vec3(10.0, -20.0, 30.0);
 
     System<Dim> serial(config);
     serial.addParticle(0, x0, v0, a, a, density);
@@ -112,21 +116,19 @@ TYPED_TEST(DomainExchangeTest, ghostTakesPartInContactsButIsNotIntegrated)
     split.addParticle(0, x0, v0, a, a, density);
     split.setAngularVelocity(0, w0);
 
-    const double dt = 0.2*serial.criticalTimeStep().criticalStep;
+    const double dt = 0.2 * serial.criticalTimeStep().criticalStep;
     double largestForceSeen = 0;
     // approach over a gap of 0.1 a at 0.4 m/s, then the contact
-    const int steps = int(1.0*a/0.4/dt) + 400;
-    for (int step = 0; step < steps; ++step)
-    {
+    const int steps = int(1.0 * a / 0.4 / dt) + 400;
+    for (int step = 0; step < steps; ++step) {
         serial.advance(dt, 1);
         split.advance(dt, 1);
         ASSERT_EQ(split.size(), 1u);
         ASSERT_EQ(split.ghostCount(), 1u);
         const std::size_t i = serial.indexOf(0);
         // The same arithmetic up to the order of two additions: round-off
-        EXPECT_LT((split.positions()[0] - serial.positions()[i]).norm(), 1e-15)
-            << "step " << step;
-        EXPECT_LT((split.velocities()[0] - serial.velocities()[i]).norm(), 1e-12*0.2)
+        EXPECT_LT((split.positions()[0] - serial.positions()[i]).norm(), 1e-15) << "step " << step;
+        EXPECT_LT((split.velocities()[0] - serial.velocities()[i]).norm(), 1e-12 * 0.2)
             << "step " << step;
         // The ghost is where the exchange put it, not integrated further
         EXPECT_EQ(split.positions()[1], Vec<Dim>(-split.positions()[0]));
@@ -152,7 +154,7 @@ TYPED_TEST(DomainExchangeTest, distributedSystemNeedsAnExplicitSkin)
 // ---- two processes as two threads ---------------------------------------------
 
 // Meeting point of the two halves: a reusable barrier and mailboxes
-template<int Dim>
+template <int Dim>
 struct Hub
 {
     std::mutex mutex;
@@ -171,14 +173,11 @@ struct Hub
     {
         std::unique_lock<std::mutex> lock(mutex);
         const long g = generation;
-        if (++arrived == 2)
-        {
+        if (++arrived == 2) {
             arrived = 0;
             ++generation;
             wake.notify_all();
-        }
-        else
-        {
+        } else {
             wake.wait(lock, [&] { return generation != g; });
         }
     }
@@ -186,14 +185,14 @@ struct Hub
 
 // Rank 0 owns x < split, rank 1 the rest (periodic along x: the box is
 // two slabs, each the other's neighbour on both sides).
-template<int Dim>
+template <int Dim>
 class SplitExchange final : public DomainExchange<Dim>
 {
 public:
     SplitExchange(Hub<Dim>& hub, int rank, const SystemConfig<Dim>& config, double range)
         : hub_(hub), rank_(rank), config_(config), range_(range)
     {
-        split_ = 0.5*(config.boxLower[0] + config.boxUpper[0]);
+        split_ = 0.5 * (config.boxLower[0] + config.boxUpper[0]);
     }
 
     bool any(bool local) override
@@ -220,8 +219,7 @@ public:
         std::vector<ParticleId> leavingIds;
         hub_.records[rank_].clear();
         hub_.history[rank_].clear();
-        for (std::size_t i = 0; i < system.size(); ++i)
-        {
+        for (std::size_t i = 0; i < system.size(); ++i) {
             if (owner(system.positions()[i][0]) == rank_) continue;
             migration.leaving.push_back(i);
             hub_.records[rank_].push_back(system.particleRecord(i));
@@ -229,8 +227,8 @@ public:
         }
         std::sort(leavingIds.begin(), leavingIds.end());
         for (const ContactHistoryRecord& r : history)
-            if (std::binary_search(leavingIds.begin(), leavingIds.end(), r.particle)
-                || (!r.isWall && std::binary_search(leavingIds.begin(), leavingIds.end(), r.partner)))
+            if (std::binary_search(leavingIds.begin(), leavingIds.end(), r.particle) ||
+                (!r.isWall && std::binary_search(leavingIds.begin(), leavingIds.end(), r.partner)))
                 hub_.history[rank_].push_back(r);
         hub_.barrier();
         migration.arriving = hub_.records[1 - rank_];
@@ -243,8 +241,7 @@ public:
     {
         sent_.clear();
         hub_.ghosts[rank_].clear();
-        for (std::size_t i = 0; i < system.size(); ++i)
-        {
+        for (std::size_t i = 0; i < system.size(); ++i) {
             if (distanceToOther(system.positions()[i][0]) >= range_) continue;
             sent_.push_back(i);
             GhostParticle<Dim> g;
@@ -265,8 +262,7 @@ public:
     void updateGhosts(const System<Dim>& system, std::vector<GhostState<Dim>>& ghosts) override
     {
         hub_.states[rank_].resize(sent_.size());
-        for (std::size_t k = 0; k < sent_.size(); ++k)
-        {
+        for (std::size_t k = 0; k < sent_.size(); ++k) {
             const std::size_t i = sent_[k];
             hub_.states[rank_][k] = {system.positions()[i], system.velocities()[i],
                                      system.angularVelocities()[i]};
@@ -293,10 +289,9 @@ private:
         const double hi = rank_ == 0 ? config_.boxUpper[0] : split_;
         const double length = config_.boxUpper[0] - config_.boxLower[0];
         double best = 1e300;
-        for (int image = -1; image <= 1; ++image)
-        {
+        for (int image = -1; image <= 1; ++image) {
             if (image != 0 && !config_.periodic[0]) continue;
-            const double xi = x + image*length;
+            const double xi = x + image * length;
             best = std::min(best, std::max({lo - xi, xi - hi, 0.0}));
         }
         return best;
@@ -305,7 +300,7 @@ private:
 
 // A frictional, lubricated gas between two walls, periodic along x,
 // drifting along x so that particles cross the split many times.
-template<int Dim>
+template <int Dim>
 SystemConfig<Dim> gasConfig()
 {
     // Soft linear springs (long steps), overlaps < 0.1 a at 1 m/s
@@ -317,34 +312,33 @@ SystemConfig<Dim> gasConfig()
     config.contact.lubrication = true;
     config.contact.roughnessRatio = 1e-2;
     config.fluidViscosity = 1e-3;
-    config.gravity = -2.0*unit<Dim>(1);
-    config.boxLower = Vec<Dim>::Constant(-8.0*a);
-    config.boxUpper = Vec<Dim>::Constant(8.0*a);
-    config.boxLower[0] = -20.0*a;
-    config.boxUpper[0] = 20.0*a;
+    config.gravity = -2.0 * unit<Dim>(1);
+    config.boxLower = Vec<Dim>::Constant(-8.0 * a);
+    config.boxUpper = Vec<Dim>::Constant(8.0 * a);
+    config.boxLower[0] = -20.0 * a;
+    config.boxUpper[0] = 20.0 * a;
     config.periodic[0] = true;
     if (Dim == 3) config.periodic[Dim - 1] = true;
-    config.walls.push_back(Wall<Dim>::plane(-8.0*a*unit<Dim>(1), unit<Dim>(1)));
-    config.walls.push_back(Wall<Dim>::plane(8.0*a*unit<Dim>(1), -unit<Dim>(1)));
-    config.skin = 0.2*a;
+    config.walls.push_back(Wall<Dim>::plane(-8.0 * a * unit<Dim>(1), unit<Dim>(1)));
+    config.walls.push_back(Wall<Dim>::plane(8.0 * a * unit<Dim>(1), -unit<Dim>(1)));
+    config.skin = 0.2 * a;
     return config;
 }
 
-template<int Dim>
+template <int Dim>
 void addGas(System<Dim>& system, int count, unsigned seed)
 {
     std::mt19937_64 random(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int i = 0; i < count; ++i)
-    {
+    for (int i = 0; i < count; ++i) {
         Vec<Dim> x = Vec<Dim>::Zero(), v = Vec<Dim>::Zero();
-        x[0] = -19.0*a + 2.5*a*(i % 15) + 0.1*a*u(random);
-        x[1] = -6.5*a + 2.6*a*(i / 15) + 0.1*a*u(random);
-        if (Dim == 3) x[2] = 3.0*a*u(random);
-        for (int k = 0; k < Dim; ++k) v[k] = 0.05*u(random);
+        x[0] = -19.0 * a + 2.5 * a * (i % 15) + 0.1 * a * u(random);
+        x[1] = -6.5 * a + 2.6 * a * (i / 15) + 0.1 * a * u(random);
+        if (Dim == 3) x[2] = 3.0 * a * u(random);
+        for (int k = 0; k < Dim; ++k) v[k] = 0.05 * u(random);
         v[0] += 1.0; // drift: the box is 12 mm long
-        const double radius = a*(1.0 + 0.1*u(random));
-        system.addParticle(i, x, v, radius, 1.05*radius, density);
+        const double radius = a * (1.0 + 0.1 * u(random));
+        system.addParticle(i, x, v, radius, 1.05 * radius, density);
     }
 }
 
@@ -355,18 +349,17 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
     const int count = 75;
     System<Dim> serial(config);
     addGas(serial, count, 7);
-    const double dt = 0.3*serial.criticalTimeStep().criticalStep;
+    const double dt = 0.3 * serial.criticalTimeStep().criticalStep;
     const int fluidSteps = 200, substeps = 100;
 
     // Each half starts with all particles and keeps those it owns
     double largestApparent = 0;
     for (double r : serial.apparentRadii()) largestApparent = std::max(largestApparent, r);
-    const double range = 2.0*largestApparent + config.skin;
+    const double range = 2.0 * largestApparent + config.skin;
     Hub<Dim> hub;
     System<Dim> half0(config), half1(config);
     System<Dim>* halves[2] = {&half0, &half1};
-    for (int r = 0; r < 2; ++r)
-    {
+    for (int r = 0; r < 2; ++r) {
         addGas(*halves[r], count, 7);
         std::vector<std::size_t> others;
         for (std::size_t i = 0; i < halves[r]->size(); ++i)
@@ -378,11 +371,10 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
     half1.setDomainExchange(&exchange1);
 
     double worstPosition = 0;
-    for (int step = 0; step < fluidSteps; ++step)
-    {
-        serial.advance(substeps*dt, substeps);
-        std::thread t0([&] { half0.advance(substeps*dt, substeps); });
-        std::thread t1([&] { half1.advance(substeps*dt, substeps); });
+    for (int step = 0; step < fluidSteps; ++step) {
+        serial.advance(substeps * dt, substeps);
+        std::thread t0([&] { half0.advance(substeps * dt, substeps); });
+        std::thread t1([&] { half1.advance(substeps * dt, substeps); });
         t0.join();
         t1.join();
         ASSERT_EQ(half0.size() + half1.size(), std::size_t(count)) << "fluid step " << step;
@@ -391,16 +383,15 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
             for (std::size_t i = 0; i < h->size(); ++i)
                 ASSERT_TRUE(where.emplace(h->ids()[i], h->positions()[i]).second)
                     << "particle id " << h->ids()[i] << " owned twice at fluid step " << step;
-        for (std::size_t i = 0; i < serial.size(); ++i)
-        {
+        for (std::size_t i = 0; i < serial.size(); ++i) {
             Vec<Dim> d = where.at(serial.ids()[i]) - serial.positions()[i];
-            for (int k = 0; k < Dim; ++k)
-            {
+            for (int k = 0; k < Dim; ++k) {
                 const double length = config.boxUpper[k] - config.boxLower[k];
-                if (config.periodic[k]) d[k] -= length*std::round(d[k]/length);
+                if (config.periodic[k]) d[k] -= length * std::round(d[k] / length);
             }
             if (d.norm() > 1e-12 && worstPosition <= 1e-12)
-                std::printf("first deviation at fluid step %d: id %ld by %g\n", step, long(serial.ids()[i]), d.norm());
+                std::printf("first deviation at fluid step %d: id %ld by %g\n", step,
+                            long(serial.ids()[i]), d.norm());
             worstPosition = std::max(worstPosition, d.norm());
         }
     }
@@ -408,11 +399,11 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
     // 1e-3 m coordinates) amplified by the collisions stays far below
     // 1e-12 m; a missed or doubled contact moves particles by > 1e-7 m.
     EXPECT_LT(worstPosition, 1e-12);
-    EXPECT_GT(hub.migrations, 3*count) << "particles crossed the split many times";
+    EXPECT_GT(hub.migrations, 3 * count) << "particles crossed the split many times";
     EXPECT_GT(hub.ghostMessages, 100);
     EXPECT_GT(serial.contactCounts().particleWall + serial.neighbourListBuilds(), 10u);
-    std::printf("[ figures  ] %dD split: %ld migrations, worst position difference %.3g m\n",
-                Dim, hub.migrations, worstPosition);
+    std::printf("[ figures  ] %dD split: %ld migrations, worst position difference %.3g m\n", Dim,
+                hub.migrations, worstPosition);
 }
 
 } // namespace

@@ -28,7 +28,7 @@ namespace {
 constexpr double density = 2650.0;
 constexpr double apparentRatio = 1.004;
 
-template<int Dim>
+template <int Dim>
 SystemConfig<Dim> immersedConfig(double viscosity, bool lubrication)
 {
     SystemConfig<Dim> config;
@@ -47,36 +47,36 @@ SystemConfig<Dim> immersedConfig(double viscosity, bool lubrication)
 
 // Restitution of a sphere of radius a meeting the wall at Stokes number St
 // (St = rho_p d v / (9 mu), v the speed when the lubrication reach begins).
-template<int Dim>
+template <int Dim>
 double wallRestitution(double St, double a, double viscosity, bool lubrication = true)
 {
     SystemConfig<Dim> config = immersedConfig<Dim>(viscosity, lubrication);
-    const double v0 = 9.0*viscosity*St/(density*2.0*a);
+    const double v0 = 9.0 * viscosity * St / (density * 2.0 * a);
     config.contact.maximumImpactSpeed = v0;
     System<Dim> system(config);
-    const double start = apparentRatio*a + 1.0e-3*a;
-    system.addParticle(1, start*unit<Dim>(1), -v0*unit<Dim>(1), a, apparentRatio*a, density);
+    const double start = apparentRatio * a + 1.0e-3 * a;
+    system.addParticle(1, start * unit<Dim>(1), -v0 * unit<Dim>(1), a, apparentRatio * a, density);
     // t_c/40 per step: a 4 times smaller step changes e by < 0.002.
-    const double dt = 0.25*system.criticalTimeStep().criticalStep;
+    const double dt = 0.25 * system.criticalTimeStep().criticalStep;
     bool rebounding = false;
-    for (long n = 0; n < 2000000; ++n)
-    {
+    for (long n = 0; n < 2000000; ++n) {
         system.advance(dt, 1);
         const double y = system.positions()[0].y(), v = system.velocities()[0].y();
         rebounding = rebounding || v > 0.0;
-        if (rebounding && y > start) return v/v0; // left the reach
+        if (rebounding && y > start) return v / v0; // left the reach
         // Stopped by the film, judged only off contact: v passes through
         // zero inside every contact.
         const bool touching = y < a;
-        if (!touching && rebounding && v < 1.0e-3*v0) return std::max(v, 0.0)/v0;
-        if (!touching && !rebounding && v > -1.0e-4*v0) return 0.0;
+        if (!touching && rebounding && v < 1.0e-3 * v0) return std::max(v, 0.0) / v0;
+        if (!touching && !rebounding && v > -1.0e-4 * v0) return 0.0;
     }
     ADD_FAILURE() << "impact did not finish at St " << St;
     return -1.0;
 }
 
-template<class DimConstant>
-class ImmersedImpact : public ::testing::Test {};
+template <class DimConstant>
+class ImmersedImpact : public ::testing::Test
+{};
 TYPED_TEST_SUITE(ImmersedImpact, Dimensions);
 
 constexpr double a = 3.0e-4, water = 1.0e-3;
@@ -101,14 +101,13 @@ TYPED_TEST(ImmersedImpact, restitutionRisesMonotonicallyToDryValueAlongMasterCur
     const double dry = wallRestitution<Dim>(100.0, a, water, false);
     EXPECT_NEAR(dry, 0.9, 0.02); // Tsuji damping: close to the set value
     double previous = 0.0;
-    for (double St : {15.0, 20.0, 30.0, 50.0, 100.0, 300.0, 1000.0})
-    {
+    for (double St : {15.0, 20.0, 30.0, 50.0, 100.0, 300.0, 1000.0}) {
         const double e = wallRestitution<Dim>(St, a, water);
         EXPECT_GT(e, previous) << "St " << St;
         EXPECT_LT(e, dry);
         previous = e;
         // e/e_dry within 0.15 of exp(-35/St) for 30 <= St <= 1000 (issue 3).
-        if (St >= 30.0) EXPECT_NEAR(e/dry, std::exp(-35.0/St), 0.15) << "St " << St;
+        if (St >= 30.0) EXPECT_NEAR(e / dry, std::exp(-35.0 / St), 0.15) << "St " << St;
     }
 }
 
@@ -121,7 +120,8 @@ TYPED_TEST(ImmersedImpact, sizeViscosityPairsAtSameStokesNumberCollapse)
     constexpr int Dim = TypeParam::value;
     for (double St : {20.0, 50.0, 300.0})
         EXPECT_NEAR(wallRestitution<Dim>(St, a, water),
-                    wallRestitution<Dim>(St, 2.0*a, 2.0*water), 0.02) << "St " << St;
+                    wallRestitution<Dim>(St, 2.0 * a, 2.0 * water), 0.02)
+            << "St " << St;
 }
 
 TYPED_TEST(ImmersedImpact, squeezeForceOnPairsAndWallsUsesEffectiveRadius)
@@ -131,26 +131,29 @@ TYPED_TEST(ImmersedImpact, squeezeForceOnPairsAndWallsUsesEffectiveRadius)
     // a_eff = a/2 for two equal spheres and a against a wall (1e-6 rel.).
     constexpr int Dim = TypeParam::value;
     const double v = 0.01, dt = 1.0e-12;
-    for (double gap : {2.0e-3*a, 2.0e-5*a}) // above and below h_min = 1e-4 a
+    for (double gap : {2.0e-3 * a, 2.0e-5 * a}) // above and below h_min = 1e-4 a
     {
-        const double h = std::max(gap, 1.0e-4*a);
+        const double h = std::max(gap, 1.0e-4 * a);
         SystemConfig<Dim> config = immersedConfig<Dim>(water, true);
         config.contact.elastohydrodynamicGap = false;
         config.walls.clear();
         System<Dim> pair(config);
-        pair.addParticle(1, -(a + 0.5*gap)*unit<Dim>(0), 0.5*v*unit<Dim>(0), a, apparentRatio*a, density);
-        pair.addParticle(2, (a + 0.5*gap)*unit<Dim>(0), -0.5*v*unit<Dim>(0), a, apparentRatio*a, density);
+        pair.addParticle(1, -(a + 0.5 * gap) * unit<Dim>(0), 0.5 * v * unit<Dim>(0), a,
+                         apparentRatio * a, density);
+        pair.addParticle(2, (a + 0.5 * gap) * unit<Dim>(0), -0.5 * v * unit<Dim>(0), a,
+                         apparentRatio * a, density);
         const double m = pair.particleMass(0);
         pair.advance(dt, 1);
-        const double pairForce = -m*(pair.velocities()[pair.indexOf(1)].x() - 0.5*v)/dt;
-        const double expectedPair = 6.0*pi*water*0.25*a*a*v/h;
-        EXPECT_NEAR(pairForce, expectedPair, 1e-6*expectedPair) << "gap/a " << gap/a;
+        const double pairForce = -m * (pair.velocities()[pair.indexOf(1)].x() - 0.5 * v) / dt;
+        const double expectedPair = 6.0 * pi * water * 0.25 * a * a * v / h;
+        EXPECT_NEAR(pairForce, expectedPair, 1e-6 * expectedPair) << "gap/a " << gap / a;
 
         System<Dim> wall(immersedConfig<Dim>(water, true));
-        wall.addParticle(1, (a + gap)*unit<Dim>(1), -v*unit<Dim>(1), a, apparentRatio*a, density);
+        wall.addParticle(1, (a + gap) * unit<Dim>(1), -v * unit<Dim>(1), a, apparentRatio * a,
+                         density);
         wall.advance(dt, 1);
-        const double wallForce = m*(wall.velocities()[0].y() + v)/dt;
-        const double expectedWall = 6.0*pi*water*a*a*v/h;
-        EXPECT_NEAR(wallForce, expectedWall, 1e-6*expectedWall) << "gap/a " << gap/a;
+        const double wallForce = m * (wall.velocities()[0].y() + v) / dt;
+        const double expectedWall = 6.0 * pi * water * a * a * v / h;
+        EXPECT_NEAR(wallForce, expectedWall, 1e-6 * expectedWall) << "gap/a " << gap / a;
     }
 }

@@ -16,18 +16,17 @@ TEST(Walls, triangleClosestPointBeatsDenseSampling)
     std::mt19937_64 random(7u);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     auto point = [&] { return Vec3(u(random), u(random), u(random)); };
-    for (int trial = 0; trial < 50; ++trial)
-    {
+    for (int trial = 0; trial < 50; ++trial) {
         const Wall<3> wall = Wall<3>::triangle(point(), point(), point());
-        const Vec3 x = 2.0*point();
+        const Vec3 x = 2.0 * point();
         const Vec3 q = closestPoint(wall, x);
         // q lies in the triangle: barycentric coordinates in [0, 1].
         const Vec3 &a = wall.vertex[0], &b = wall.vertex[1], &c = wall.vertex[2];
         const Vec3 n = (b - a).cross(c - a);
-        EXPECT_NEAR((q - a).dot(n), 0.0, 1e-12*n.norm());
+        EXPECT_NEAR((q - a).dot(n), 0.0, 1e-12 * n.norm());
         const double area = n.squaredNorm();
-        const double beta = (q - a).cross(c - a).dot(n)/area;  // weight of b
-        const double gamma = (b - a).cross(q - a).dot(n)/area; // weight of c
+        const double beta = (q - a).cross(c - a).dot(n) / area;  // weight of b
+        const double gamma = (b - a).cross(q - a).dot(n) / area; // weight of c
         EXPECT_GE(beta, -1e-9);
         EXPECT_GE(gamma, -1e-9);
         EXPECT_LE(beta + gamma, 1.0 + 1e-9);
@@ -37,7 +36,8 @@ TEST(Walls, triangleClosestPointBeatsDenseSampling)
         const int m = 200;
         for (int i = 0; i <= m; ++i)
             for (int j = 0; i + j <= m; ++j)
-                best = std::min(best, (a + (b - a)*(double(i)/m) + (c - a)*(double(j)/m) - x).norm());
+                best = std::min(
+                    best, (a + (b - a) * (double(i) / m) + (c - a) * (double(j) / m) - x).norm());
         EXPECT_LE((q - x).norm(), best + 1e-12);
         EXPECT_GE((q - x).norm(), best - 0.02);
     }
@@ -49,18 +49,19 @@ TEST(Walls, segmentClosestPointIsClampedProjection)
     EXPECT_EQ(closestPoint(wall, Vec2(1.0, 3.0)), Vec2(1.0, 0.0));
     EXPECT_EQ(closestPoint(wall, Vec2(-1.0, 3.0)), Vec2(0.0, 0.0));
     EXPECT_EQ(closestPoint(wall, Vec2(5.0, -1.0)), Vec2(2.0, 0.0));
-    EXPECT_THROW(Wall<2>::triangle(Vec2::Zero(), Vec2::Zero(), Vec2::Zero()), std::invalid_argument);
+    EXPECT_THROW(Wall<2>::triangle(Vec2::Zero(), Vec2::Zero(), Vec2::Zero()),
+                 std::invalid_argument);
     EXPECT_THROW(Wall<3>::segment(Vec3::Zero(), Vec3::Zero()), std::invalid_argument);
 }
 
 namespace {
 
 // Height at which a sphere settles on a floor built from `walls`.
-template<int Dim>
+template <int Dim>
 double restingHeight(const std::vector<Wall<Dim>>& walls, const Vec<Dim>& start)
 {
     SystemConfig<Dim> config;
-    config.gravity = -9.81*unit<Dim>(1);
+    config.gravity = -9.81 * unit<Dim>(1);
     config.contact.restitution = 0.2;
     config.contact.normalStiffness = 1.0e3;
     config.walls = walls;
@@ -91,8 +92,9 @@ TEST(Walls, sphereOnSharedEdgeOfTwoTrianglesFeelsOneContact)
     const Vec3 start(0.0, a, 0.0);
     // Square floor y = 0 split along its diagonal through the origin.
     const Vec3 p0(-L, 0.0, -L), p1(L, 0.0, -L), p2(L, 0.0, L), p3(-L, 0.0, L);
-    const double onPlane = restingHeight<3>({Wall<3>::plane(Vec3::Zero(), Vec3(0.0, 1.0, 0.0))}, start);
-    const double onPieces = restingHeight<3>({Wall<3>::triangle(p0, p1, p2),
-                                              Wall<3>::triangle(p0, p2, p3)}, start);
+    const double onPlane =
+        restingHeight<3>({Wall<3>::plane(Vec3::Zero(), Vec3(0.0, 1.0, 0.0))}, start);
+    const double onPieces =
+        restingHeight<3>({Wall<3>::triangle(p0, p1, p2), Wall<3>::triangle(p0, p2, p3)}, start);
     EXPECT_NEAR(onPieces, onPlane, 1e-12);
 }

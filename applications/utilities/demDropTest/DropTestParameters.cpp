@@ -21,9 +21,9 @@ using Getter = std::function<std::string(const DropTestParameters&)>;
 struct Entry
 {
     std::string name;
-    std::string range;   // as shown in errors and usage, with the unit
+    std::string range; // as shown in errors and usage, with the unit
     std::string meaning;
-    Setter set;          // throws ParameterError("expected ...")
+    Setter set; // throws ParameterError("expected ...")
     Getter get;
 };
 
@@ -38,27 +38,29 @@ double toNumber(const std::string& text)
 {
     std::size_t used = 0;
     double value = 0.0;
-    try { value = std::stod(text, &used); }
-    catch (const std::exception&) { used = 0; }
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
     if (used == 0 || used != text.size() || !std::isfinite(value))
         throw ParameterError("not a number: '" + text + "'");
     return value;
 }
 
 // A real number in [lower, upper] or with open ends.
-Entry number(const std::string& name, double DropTestParameters::*member,
-             double lower, bool lowerOpen, double upper, bool upperOpen,
-             const std::string& unit, const std::string& meaning)
+Entry number(const std::string& name, double DropTestParameters::*member, double lower,
+             bool lowerOpen, double upper, bool upperOpen, const std::string& unit,
+             const std::string& meaning)
 {
-    const std::string range = std::string(lowerOpen ? "(" : "[") + formatNumber(lower) + ", "
-                            + formatNumber(upper) + (upperOpen ? ")" : "]")
-                            + (unit.empty() ? "" : " " + unit);
+    const std::string range = std::string(lowerOpen ? "(" : "[") + formatNumber(lower) + ", " +
+                              formatNumber(upper) + (upperOpen ? ")" : "]") +
+                              (unit.empty() ? "" : " " + unit);
     Setter set = [=](DropTestParameters& p, const std::string& text) {
         const double value = toNumber(text);
         const bool aboveLower = lowerOpen ? value > lower : value >= lower;
         const bool belowUpper = upperOpen ? value < upper : value <= upper;
-        if (!aboveLower || !belowUpper)
-            throw ParameterError(text + " is outside the range");
+        if (!aboveLower || !belowUpper) throw ParameterError(text + " is outside the range");
         p.*member = value;
     };
     Getter get = [=](const DropTestParameters& p) { return formatNumber(p.*member); };
@@ -68,9 +70,12 @@ Entry number(const std::string& name, double DropTestParameters::*member,
 Entry onOff(const std::string& name, bool DropTestParameters::*member, const std::string& meaning)
 {
     Setter set = [=](DropTestParameters& p, const std::string& text) {
-        if (text == "on") p.*member = true;
-        else if (text == "off") p.*member = false;
-        else throw ParameterError("'" + text + "' is neither on nor off");
+        if (text == "on")
+            p.*member = true;
+        else if (text == "off")
+            p.*member = false;
+        else
+            throw ParameterError("'" + text + "' is neither on nor off");
     };
     Getter get = [=](const DropTestParameters& p) { return std::string(p.*member ? "on" : "off"); };
     return {name, "on | off", meaning, set, get};
@@ -86,9 +91,12 @@ const std::vector<Entry>& entries()
                "fluid dynamic viscosity mu"),
         {"normalModel", "hertz | linear", "dry normal contact law",
          [](P& p, const std::string& text) {
-             if (text == "hertz") p.normalModel = dem::NormalModel::hertz;
-             else if (text == "linear") p.normalModel = dem::NormalModel::linear;
-             else throw ParameterError("'" + text + "' is neither hertz nor linear");
+             if (text == "hertz")
+                 p.normalModel = dem::NormalModel::hertz;
+             else if (text == "linear")
+                 p.normalModel = dem::NormalModel::linear;
+             else
+                 throw ParameterError("'" + text + "' is neither hertz nor linear");
          },
          [](const P& p) {
              return std::string(p.normalModel == dem::NormalModel::hertz ? "hertz" : "linear");
@@ -151,11 +159,10 @@ void setEntry(DropTestParameters& p, const std::string& name, const std::string&
               const std::string& where)
 {
     const Entry* entry = find(name);
-    if (!entry)
-        throw ParameterError(where + ": unknown entry; valid ones: " + entryNames());
-    try { entry->set(p, value); }
-    catch (const ParameterError& error)
-    {
+    if (!entry) throw ParameterError(where + ": unknown entry; valid ones: " + entryNames());
+    try {
+        entry->set(p, value);
+    } catch (const ParameterError& error) {
         throw ParameterError(where + ": " + error.what() + "; valid range " + entry->range);
     }
 }
@@ -163,8 +170,8 @@ void setEntry(DropTestParameters& p, const std::string& name, const std::string&
 void checkConsistent(const DropTestParameters& p)
 {
     if (!(p.stokesMax > p.stokesMin))
-        throw ParameterError("stokesMax (" + formatNumber(p.stokesMax)
-                             + ") must be larger than stokesMin (" + formatNumber(p.stokesMin) + ")");
+        throw ParameterError("stokesMax (" + formatNumber(p.stokesMax) +
+                             ") must be larger than stokesMin (" + formatNumber(p.stokesMin) + ")");
 }
 
 } // namespace
@@ -174,16 +181,16 @@ void readInputFile(const std::string& fileName, DropTestParameters& parameters)
     std::ifstream in(fileName);
     if (!in) throw ParameterError("input file " + fileName + ": cannot be read");
     std::string line;
-    for (int number = 1; std::getline(in, line); ++number)
-    {
+    for (int number = 1; std::getline(in, line); ++number) {
         line = line.substr(0, line.find('#'));
         std::istringstream words(line);
         std::string name, value, extra;
         if (!(words >> name)) continue;
-        const std::string where = "input file " + fileName + " line " + std::to_string(number)
-                                + ": " + name;
+        const std::string where =
+            "input file " + fileName + " line " + std::to_string(number) + ": " + name;
         if (!(words >> value)) throw ParameterError(where + ": no value");
-        if (words >> extra) throw ParameterError(where + ": one value expected, also got '" + extra + "'");
+        if (words >> extra)
+            throw ParameterError(where + ": one value expected, also got '" + extra + "'");
         setEntry(parameters, name, value, where);
     }
 }
@@ -191,28 +198,29 @@ void readInputFile(const std::string& fileName, DropTestParameters& parameters)
 CommandLine parseCommandLine(const std::vector<std::string>& arguments)
 {
     CommandLine command;
-    for (std::size_t i = 0; i < arguments.size(); ++i)
-    {
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
-        if (argument == "-h" || argument == "--help") { command.help = true; continue; }
+        if (argument == "-h" || argument == "--help") {
+            command.help = true;
+            continue;
+        }
         if (argument.rfind("--", 0) != 0)
-            throw ParameterError("unexpected argument '" + argument
-                                 + "' (options are --name value; see --help)");
+            throw ParameterError("unexpected argument '" + argument +
+                                 "' (options are --name value; see --help)");
         std::string name = argument.substr(2), value;
         const std::size_t equals = name.find('=');
-        if (equals != std::string::npos)
-        {
+        if (equals != std::string::npos) {
             value = name.substr(equals + 1);
             name = name.substr(0, equals);
-        }
-        else
-        {
+        } else {
             if (i + 1 >= arguments.size())
                 throw ParameterError("option --" + name + ": no value given");
             value = arguments[++i];
         }
-        if (name == "input") readInputFile(value, command.parameters);
-        else setEntry(command.parameters, name, value, "option --" + name);
+        if (name == "input")
+            readInputFile(value, command.parameters);
+        else
+            setEntry(command.parameters, name, value, "option --" + name);
     }
     checkConsistent(command.parameters);
     return command;
@@ -226,11 +234,12 @@ void printUsage(std::ostream& out, const std::string& program)
         << "impactVelocity,St,e,e_over_e_dry to the output CSV and prints a table.\n"
         << "FILE holds 'name value' lines ('#' comments); later options override it.\n\n";
     const DropTestParameters defaults;
-    out << std::left << std::setw(22) << "name" << std::setw(14) << "default"
-        << std::setw(26) << "valid range" << "meaning\n";
+    out << std::left << std::setw(22) << "name" << std::setw(14) << "default" << std::setw(26)
+        << "valid range"
+        << "meaning\n";
     for (const Entry& entry : entries())
-        out << std::setw(22) << entry.name << std::setw(14) << entry.get(defaults)
-            << std::setw(26) << entry.range << entry.meaning << '\n';
+        out << std::setw(22) << entry.name << std::setw(14) << entry.get(defaults) << std::setw(26)
+            << entry.range << entry.meaning << '\n';
 }
 
 void printParameters(std::ostream& out, const DropTestParameters& parameters)

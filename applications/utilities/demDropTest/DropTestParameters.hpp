@@ -22,16 +22,16 @@ namespace slurry::dropTest {
 struct DropTestParameters
 {
     // Grain and fluid (St = density diameter v / (9 viscosity)).
-    double diameter = 2.5e-4;      // [m]
-    double density = 2650.0;       // [kg/m^3]
-    double viscosity = 1.0e-3;     // [Pa s]
+    double diameter = 2.5e-4;  // [m]
+    double density = 2650.0;   // [kg/m^3]
+    double viscosity = 1.0e-3; // [Pa s]
 
     // Dry contact (head-on, frictionless).
     dem::NormalModel normalModel = dem::NormalModel::hertz;
-    double youngModulus = 7.0e10;  // [Pa], Hertz
-    double poissonRatio = 0.25;    // Hertz
+    double youngModulus = 7.0e10;   // [Pa], Hertz
+    double poissonRatio = 0.25;     // Hertz
     double normalStiffness = 1.0e4; // [N/m], linear
-    double restitution = 0.9;      // dry restitution the dashpot is set for
+    double restitution = 0.9;       // dry restitution the dashpot is set for
 
     // Lubrication contact model: reach and smallest gap as fractions of a.
     double apparentRadiusRatio = 1.1;

@@ -33,7 +33,7 @@ std::string outcomeName(Outcome outcome);
 
 struct ImpactResult
 {
-    double restitution = 0.0;   // rebound speed / impact speed (0 unless rebound)
+    double restitution = 0.0; // rebound speed / impact speed (0 unless rebound)
     Outcome outcome = Outcome::rebound;
     double maximumOverlap = 0.0; // largest overlap with the wall / radius
     int contacts = 0;            // periods of overlap begun

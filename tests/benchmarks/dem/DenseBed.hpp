@@ -22,8 +22,8 @@ struct BedModel
 constexpr double grainDiameter = 0.6e-3;
 constexpr double grainDensity = 2650.0;
 
-// Bed of at most `count` grains (whole rows: 11000 asked gives 10945), `perRow` grains per row (box width
-// perRow * d); the contact model of `model`.
+// Bed of at most `count` grains (whole rows: 11000 asked gives 10945), `perRow` grains per row (box
+// width perRow * d); the contact model of `model`.
 System<2> denseBed(int count, int perRow, const BedModel& model);
 
 // The step used for every model: the guard's critical step.

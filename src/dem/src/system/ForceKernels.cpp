@@ -11,7 +11,7 @@ namespace slurry::dem {
 
 namespace {
 
-template<int Dim, class Law>
+template <int Dim, class Law>
 class ComposedForceKernel final : public ForceKernel<Dim>
 {
 public:
@@ -47,8 +47,7 @@ private:
         const Index* partner = list.pairPartner.data();
         auto* history = list.pairHistory.data();
 
-        for (std::size_t i = 0; i < n; ++i)
-        {
+        for (std::size_t i = 0; i < n; ++i) {
             const Index begin = list.pairStart[i], end = list.pairStart[i + 1];
             if (begin == end) continue;
             // Particle i's data in locals: the stores to particle j's force
@@ -58,41 +57,39 @@ private:
             const double ai = radius[i], reachI = reach[i], inverseMassI = inverseMass[i];
             Vec<Dim> forceI = Vec<Dim>::Zero();
             Spin<Dim> torqueI = SpinTraits<Dim>::zero();
-            for (Index k = begin; k < end; ++k)
-            {
+            for (Index k = begin; k < end; ++k) {
                 const Index j = partner[k];
                 Vec<Dim> d = xi - x[j];
                 if (periodic) d = box.minimumImage(d);
                 const double distance2 = d.squaredNorm();
                 const double reachIJ = reachI + reach[j];
-                if (distance2 >= reachIJ*reachIJ)
-                {
+                if (distance2 >= reachIJ * reachIJ) {
                     history[k] = TangentialHistoryTraits<Dim>::zero();
                     continue;
                 }
                 const double aj = radius[j];
                 const double distance = std::sqrt(distance2);
                 ContactState<Dim> c;
-                c.normal = d*(1.0/distance);
+                c.normal = d * (1.0 / distance);
                 c.gap = distance - ai - aj;
                 // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
-                const Spin<Dim> rolling = ai*omegaI + aj*omega[j];
+                const Spin<Dim> rolling = ai * omegaI + aj * omega[j];
                 c.relativeVelocity = vi - v[j] - spinCross(rolling, c.normal);
                 // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
                 const double inverseMassSum = inverseMassI + inverseMass[j];
                 const double radiusSum = ai + aj;
-                const double both = 1.0/(inverseMassSum*radiusSum);
-                c.effectiveMass = radiusSum*both;
-                c.effectiveRadius = ai*aj*inverseMassSum*both;
-                c.roughnessGap = 0.5*context.roughnessRatio*(ai + aj);
+                const double both = 1.0 / (inverseMassSum * radiusSum);
+                c.effectiveMass = radiusSum * both;
+                c.effectiveRadius = ai * aj * inverseMassSum * both;
+                c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
                 const ContactForce<Dim> f = law_(c, context.dt, history[k]);
                 forceI += f.total;
                 force[j] -= f.total;
                 // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
                 // both torques are -a (n x F_t).
                 const Spin<Dim> twist = leverCross(c.normal, f.tangential);
-                torqueI -= ai*twist;
-                torque[j] -= aj*twist;
+                torqueI -= ai * twist;
+                torque[j] -= aj * twist;
             }
             force[i] += forceI;
             torque[i] += torqueI;
@@ -113,10 +110,12 @@ private:
         Vec<Dim> usedPoint[remembered];
         int used = 0;
         Index previousParticle = NeighbourList<Dim>::invalidIndex;
-        for (std::size_t k = 0; k < pairs; ++k)
-        {
+        for (std::size_t k = 0; k < pairs; ++k) {
             const Index i = list.wallParticle[k];
-            if (i != previousParticle) { used = 0; previousParticle = i; }
+            if (i != previousParticle) {
+                used = 0;
+                previousParticle = i;
+            }
             Vec<Dim> xi = p.position[i];
             if (periodic) context.box.wrap(xi);
             const double ai = p.radius[i];
@@ -126,37 +125,35 @@ private:
             const double distance2 = d.squaredNorm();
             bool duplicate = false;
             for (int u = 0; u < used; ++u)
-                duplicate = duplicate || (usedPoint[u] - q).squaredNorm() < 1e-18*ai*ai;
-            if (distance2 >= reach*reach || distance2 == 0.0 || duplicate)
-            {
+                duplicate = duplicate || (usedPoint[u] - q).squaredNorm() < 1e-18 * ai * ai;
+            if (distance2 >= reach * reach || distance2 == 0.0 || duplicate) {
                 list.wallHistory[k] = TangentialHistoryTraits<Dim>::zero();
                 continue;
             }
             if (used < remembered) usedPoint[used++] = q;
             const double distance = std::sqrt(distance2);
             ContactState<Dim> c;
-            c.normal = d/distance;
+            c.normal = d / distance;
             c.gap = distance - ai;
-            c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai*c.normal);
-            c.effectiveMass = 1.0/p.inverseMass[i];
+            c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
+            c.effectiveMass = 1.0 / p.inverseMass[i];
             c.effectiveRadius = ai;
-            c.roughnessGap = context.roughnessRatio*ai;
+            c.roughnessGap = context.roughnessRatio * ai;
             const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[k]);
             p.force[i] += f.total;
-            p.torque[i] += leverCross(Vec<Dim>(-ai*c.normal), f.tangential);
+            p.torque[i] += leverCross(Vec<Dim>(-ai * c.normal), f.tangential);
         }
     }
 };
 
 // Composition, one part at a time: each level picks one part and passes the
 // choice on, so adding a part adds one branch, not a list of combinations.
-template<int Dim, class Normal, class Tangential>
+template <int Dim, class Normal, class Tangential>
 std::unique_ptr<ForceKernel<Dim>> withLubrication(const ContactSettings& s, double viscosity,
                                                   const Normal& normal,
                                                   const Tangential& tangential)
 {
-    if (s.lubrication)
-    {
+    if (s.lubrication) {
         using Law = ContactLaw<Normal, Tangential, ApparentRadiusLubrication>;
         return std::make_unique<ComposedForceKernel<Dim, Law>>(
             Law{normal, tangential, makeLubrication(s, viscosity)});
@@ -165,7 +162,7 @@ std::unique_ptr<ForceKernel<Dim>> withLubrication(const ContactSettings& s, doub
     return std::make_unique<ComposedForceKernel<Dim, Law>>(Law{normal, tangential, {}});
 }
 
-template<int Dim, class Normal>
+template <int Dim, class Normal>
 std::unique_ptr<ForceKernel<Dim>> withTangential(const ContactSettings& s, double viscosity,
                                                  const Normal& normal)
 {
@@ -176,9 +173,8 @@ std::unique_ptr<ForceKernel<Dim>> withTangential(const ContactSettings& s, doubl
 
 } // namespace
 
-template<int Dim>
-std::unique_ptr<ForceKernel<Dim>> makeForceKernel(const ContactSettings& settings,
-                                                  double viscosity)
+template <int Dim>
+std::unique_ptr<ForceKernel<Dim>> makeForceKernel(const ContactSettings& settings, double viscosity)
 {
     if (settings.normalModel == NormalModel::hertz)
         return withTangential<Dim>(settings, viscosity, makeHertzNormal(settings));

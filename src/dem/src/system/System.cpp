@@ -12,10 +12,9 @@
 
 namespace slurry::dem {
 
-template<int Dim>
+template <int Dim>
 System<Dim>::System(const SystemConfig<Dim>& config)
-    : config_(config),
-      kernel_(makeForceKernel<Dim>(config.contact, config.fluidViscosity))
+    : config_(config), kernel_(makeForceKernel<Dim>(config.contact, config.fluidViscosity))
 {
     box_.lower = config.boxLower;
     box_.upper = config.boxUpper;
@@ -25,25 +24,28 @@ System<Dim>::System(const SystemConfig<Dim>& config)
             throw std::invalid_argument("SystemConfig: a periodic axis needs boxUpper > boxLower");
 }
 
-template<int Dim> System<Dim>::~System() = default;
-template<int Dim> System<Dim>::System(System&&) noexcept = default;
-template<int Dim> System<Dim>& System<Dim>::operator=(System&&) noexcept = default;
+template <int Dim>
+System<Dim>::~System() = default;
+template <int Dim>
+System<Dim>::System(System&&) noexcept = default;
+template <int Dim>
+System<Dim>& System<Dim>::operator=(System&&) noexcept = default;
 
-template<int Dim>
+template <int Dim>
 Index System<Dim>::addParticle(ParticleId id, const Vector& position, const Vector& velocity,
                                double radius, double apparentRadius, double density)
 {
     if (!(radius > 0.0) || !(density > 0.0))
         throw std::invalid_argument("addParticle: radius and density must be > 0");
     if (apparentRadius < radius) apparentRadius = radius;
-    const double mass = density*sphereVolume(radius);
+    const double mass = density * sphereVolume(radius);
     Particles<Dim>& p = particles_;
     const Index i = insertOwned();
     p.id[i] = id;
     p.radius[i] = radius;
     p.apparentRadius[i] = apparentRadius;
-    p.inverseMass[i] = 1.0/mass;
-    p.inverseInertia[i] = 1.0/sphereInertia(mass, radius);
+    p.inverseMass[i] = 1.0 / mass;
+    p.inverseInertia[i] = 1.0 / sphereInertia(mass, radius);
     Vector x = position;
     box_.wrap(x);
     p.position[i] = x;
@@ -53,7 +55,7 @@ Index System<Dim>::addParticle(ParticleId id, const Vector& position, const Vect
     return i;
 }
 
-template<int Dim>
+template <int Dim>
 Index System<Dim>::insertOwned()
 {
     // A zero entry at the end of every array, moved in front of the ghosts
@@ -66,8 +68,7 @@ Index System<Dim>::insertOwned()
     p.force[at] = Vector::Zero();
     p.angularVelocity[at] = SpinTraits<Dim>::zero();
     p.torque[at] = SpinTraits<Dim>::zero();
-    if (p.hasFluidForces())
-    {
+    if (p.hasFluidForces()) {
         p.dragCoefficient[at] = 0.0;
         p.fluidVelocity[at] = Vector::Zero();
         p.externalForce[at] = Vector::Zero();
@@ -78,7 +79,7 @@ Index System<Dim>::insertOwned()
     return Index(at);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::eraseMarked(const std::vector<char>& remove)
 {
     const std::size_t n = particles_.size();
@@ -97,23 +98,25 @@ void System<Dim>::eraseMarked(const std::vector<char>& remove)
     forcesValid_ = false;
 }
 
-template<int Dim>
+template <int Dim>
 std::size_t System<Dim>::removeParticles(const std::vector<std::size_t>& indices)
 {
     std::vector<char> remove(particles_.size(), 0);
     std::size_t count = 0;
-    for (std::size_t i : indices)
-    {
+    for (std::size_t i : indices) {
         if (i >= size())
-            throw std::out_of_range("removeParticles: index " + std::to_string(i)
-                                    + " >= particle count " + std::to_string(size()));
-        if (!remove[i]) { remove[i] = 1; ++count; }
+            throw std::out_of_range("removeParticles: index " + std::to_string(i) +
+                                    " >= particle count " + std::to_string(size()));
+        if (!remove[i]) {
+            remove[i] = 1;
+            ++count;
+        }
     }
     if (count > 0) eraseMarked(remove);
     return count;
 }
 
-template<int Dim>
+template <int Dim>
 std::size_t System<Dim>::handOverParticles(const std::vector<std::size_t>& indices)
 {
     const bool forcesWereValid = forcesValid_;
@@ -122,39 +125,40 @@ std::size_t System<Dim>::handOverParticles(const std::vector<std::size_t>& indic
     return count;
 }
 
-template<int Dim>
+template <int Dim>
 std::size_t System<Dim>::removeParticlesById(const std::vector<ParticleId>& ids)
 {
     std::vector<ParticleId> wanted(ids);
     std::sort(wanted.begin(), wanted.end());
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < size(); ++i)
-        if (std::binary_search(wanted.begin(), wanted.end(), particles_.id[i])) indices.push_back(i);
+        if (std::binary_search(wanted.begin(), wanted.end(), particles_.id[i]))
+            indices.push_back(i);
     return removeParticles(indices);
 }
 
-template<int Dim>
+template <int Dim>
 std::size_t System<Dim>::indexOf(ParticleId id) const
 {
     const auto end = particles_.id.begin() + std::ptrdiff_t(size());
     return std::size_t(std::find(particles_.id.begin(), end, id) - particles_.id.begin());
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::setVelocity(std::size_t i, const Vector& velocity)
 {
     if (i >= size()) throw std::out_of_range("setVelocity: bad index");
     particles_.velocity[i] = velocity;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::setAngularVelocity(std::size_t i, const Spin<Dim>& omega)
 {
     if (i >= size()) throw std::out_of_range("setAngularVelocity: bad index");
     particles_.angularVelocity[i] = omega;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::setPosition(std::size_t i, const Vector& position)
 {
     if (i >= size()) throw std::out_of_range("setPosition: bad index");
@@ -165,7 +169,7 @@ void System<Dim>::setPosition(std::size_t i, const Vector& position)
     forcesValid_ = false;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::ensureFluidArrays()
 {
     if (particles_.hasFluidForces() || particles_.size() == 0) return;
@@ -176,9 +180,9 @@ void System<Dim>::ensureFluidArrays()
     particles_.dragImpulse.assign(n, Vector::Zero());
 }
 
-template<int Dim>
-void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient,
-                                const Vector& fluidVelocity, const Vector& externalForce)
+template <int Dim>
+void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient, const Vector& fluidVelocity,
+                                const Vector& externalForce)
 {
     if (i >= size()) throw std::out_of_range("setFluidForce: bad index");
     if (!(dragCoefficient >= 0.0))
@@ -189,30 +193,30 @@ void System<Dim>::setFluidForce(std::size_t i, double dragCoefficient,
     particles_.externalForce[i] = externalForce;
 }
 
-template<int Dim>
+template <int Dim>
 typename System<Dim>::Vector System<Dim>::averageDragForce(std::size_t i) const
 {
     if (i >= size()) throw std::out_of_range("averageDragForce: bad index");
     if (!particles_.hasFluidForces() || dragTime_ == 0.0) return Vector::Zero();
-    return particles_.dragImpulse[i]/dragTime_;
+    return particles_.dragImpulse[i] / dragTime_;
 }
 
-template<int Dim>
+template <int Dim>
 double System<Dim>::skin() const
 {
     if (config_.skin > 0.0) return config_.skin;
     double largest = 0.0;
     for (double r : particles_.apparentRadius) largest = std::max(largest, r);
-    return 0.25*largest;
+    return 0.25 * largest;
 }
 
-template<int Dim>
+template <int Dim>
 const std::vector<double>& System<Dim>::reachRadius() const
 {
     return kernel_->usesApparentRadius() ? particles_.apparentRadius : particles_.radius;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::rebuild()
 {
     Particles<Dim>& p = particles_;
@@ -220,9 +224,8 @@ void System<Dim>::rebuild()
     for (Vector& x : p.position) box_.wrap(x);
     const double skinLength = skin();
     double largestReach = 0.0;
-    for (double r : reachRadius())
-        largestReach = std::max(largestReach, r);
-    const double reach = 2.0*largestReach + skinLength;
+    for (double r : reachRadius()) largestReach = std::max(largestReach, r);
+    const double reach = 2.0 * largestReach + skinLength;
 
     NeighbourList<Dim> previous = std::move(neighbours_);
     neighbours_ = NeighbourList<Dim>();
@@ -230,8 +233,7 @@ void System<Dim>::rebuild()
 
     std::vector<Index> currentToNew(n);
     std::iota(currentToNew.begin(), currentToNew.end(), Index(0));
-    if (config_.sortParticles)
-    {
+    if (config_.sortParticles) {
         const std::vector<Index>& order = neighbours_.cellOrder();
         for (std::size_t k = 0; k < n; ++k) currentToNew[order[k]] = Index(k);
         p.forEachArray([&](auto& array) {
@@ -259,42 +261,41 @@ void System<Dim>::rebuild()
 namespace {
 
 // Weight less the displaced fluid's (buoyancy off: fluid density 0).
-template<int Dim>
+template <int Dim>
 Vec<Dim> apparentWeight(double inverseMass, double radius, double fluidDensity,
                         const Vec<Dim>& gravity)
 {
-    return (1.0/inverseMass - fluidDensity*sphereVolume(radius))*gravity;
+    return (1.0 / inverseMass - fluidDensity * sphereVolume(radius)) * gravity;
 }
 
 } // namespace
 
-template<int Dim>
+template <int Dim>
 typename System<Dim>::Vector System<Dim>::bodyForce(std::size_t i) const
 {
     return apparentWeight<Dim>(particles_.inverseMass[i], particles_.radius[i],
                                config_.buoyancy ? config_.fluidDensity : 0.0, config_.gravity);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::computeForces(double dt)
 {
-    for (std::size_t i = 0; i < size(); ++i)
-    {
+    for (std::size_t i = 0; i < size(); ++i) {
         particles_.force[i] = bodyForce(i);
         particles_.torque[i] = SpinTraits<Dim>::zero();
     }
     addContactForces(dt);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::addContactForces(double dt)
 {
-    ForceContext<Dim> context{particles_, neighbours_, config_.walls, box_,
-                              config_.contact.roughnessRatio, dt};
+    ForceContext<Dim> context{
+        particles_, neighbours_, config_.walls, box_, config_.contact.roughnessRatio, dt};
     kernel_->addContactForces(context);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::prepareDragKicks(double dt)
 {
     // K and the particle masses are fixed over an advance and the kicks
@@ -303,22 +304,20 @@ void System<Dim>::prepareDragKicks(double dt)
     // expressions as before, so the results are bitwise unchanged.
     const Particles<Dim>& p = particles_;
     const std::size_t n = size(); // ghosts are not integrated
-    for (DragKick* kick : {&fullKick_, &halfKick_})
-    {
-        kick->kickTime = kick == &fullKick_ ? dt : 0.5*dt;
+    for (DragKick* kick : {&fullKick_, &halfKick_}) {
+        kick->kickTime = kick == &fullKick_ ? dt : 0.5 * dt;
         kick->relaxed.resize(n);
         kick->relaxedOverRate.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double rate = p.dragCoefficient[i]*p.inverseMass[i]; // 1 / response time
-            const double relaxed = rate > 0.0 ? -std::expm1(-rate*kick->kickTime) : 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double rate = p.dragCoefficient[i] * p.inverseMass[i]; // 1 / response time
+            const double relaxed = rate > 0.0 ? -std::expm1(-rate * kick->kickTime) : 0.0;
             kick->relaxed[i] = relaxed;
-            kick->relaxedOverRate[i] = rate > 0.0 ? relaxed/rate : 0.0;
+            kick->relaxedOverRate[i] = rate > 0.0 ? relaxed / rate : 0.0;
         }
     }
 }
 
-template<int Dim>
+template <int Dim>
 double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces)
 {
     // One pass per step over the particles (memory traffic dominates
@@ -341,40 +340,32 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     const double* relaxedOf = kick.relaxed.data();
     const double* relaxedOverRateOf = kick.relaxedOverRate.data();
     double moved2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
+    for (std::size_t i = 0; i < n; ++i) {
         const double inverseMass = p.inverseMass[i];
-        if (fluid && p.dragCoefficient[i] > 0.0)
-        {
+        if (fluid && p.dragCoefficient[i] > 0.0) {
             // Exact solution of dv/dt = a + rate (u_f - v) over the kick,
             // rate = K/m: v += a (1 - exp(-rate t))/rate + (u_f - v)(1 -
             // exp(-rate t)); the held external fluid force is added here,
             // not stored.
-            const Vector acceleration = (p.force[i] + p.externalForce[i])*inverseMass;
+            const Vector acceleration = (p.force[i] + p.externalForce[i]) * inverseMass;
             const double relaxed = relaxedOf[i];
-            const Vector dv = acceleration*relaxedOverRateOf[i]
-                            + (p.fluidVelocity[i] - p.velocity[i])*relaxed;
-            p.dragImpulse[i] += (dv - acceleration*kickTime)/inverseMass;
+            const Vector dv = acceleration * relaxedOverRateOf[i] +
+                              (p.fluidVelocity[i] - p.velocity[i]) * relaxed;
+            p.dragImpulse[i] += (dv - acceleration * kickTime) / inverseMass;
             p.velocity[i] += dv;
+        } else if (fluid) {
+            p.velocity[i] += (p.force[i] + p.externalForce[i]) * (inverseMass * kickTime);
+        } else {
+            p.velocity[i] += p.force[i] * (inverseMass * kickTime);
         }
-        else if (fluid)
-        {
-            p.velocity[i] += (p.force[i] + p.externalForce[i])*(inverseMass*kickTime);
-        }
-        else
-        {
-            p.velocity[i] += p.force[i]*(inverseMass*kickTime);
-        }
-        if (rotation) p.angularVelocity[i] += p.torque[i]*(p.inverseInertia[i]*kickTime);
-        if (driftTime > 0.0)
-        {
-            p.position[i] += p.velocity[i]*driftTime;
+        if (rotation) p.angularVelocity[i] += p.torque[i] * (p.inverseInertia[i] * kickTime);
+        if (driftTime > 0.0) {
+            p.position[i] += p.velocity[i] * driftTime;
             Vector moved = p.position[i] - reference[i];
             if (periodic) moved = box_.minimumImage(moved);
             moved2 = std::max(moved2, moved.squaredNorm());
         }
-        if (resetForces)
-        {
+        if (resetForces) {
             p.force[i] = apparentWeight<Dim>(inverseMass, p.radius[i], fluidDensity, gravity);
             p.torque[i] = SpinTraits<Dim>::zero();
         }
@@ -382,7 +373,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     return moved2;
 }
 
-template<int Dim>
+template <int Dim>
 TimeStepLimit System<Dim>::criticalTimeStep() const
 {
     const std::size_t n = size();
@@ -391,18 +382,18 @@ TimeStepLimit System<Dim>::criticalTimeStep() const
     for (std::size_t i = 1; i < n; ++i)
         if (particles_.inverseMass[i] > particles_.inverseMass[lightest]) lightest = i;
     return dem::criticalTimeStep(config_.contact, config_.timeStepGuard, config_.fluidViscosity,
-                                 1.0/particles_.inverseMass[lightest], particles_.radius[lightest]);
+                                 1.0 / particles_.inverseMass[lightest],
+                                 particles_.radius[lightest]);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::advance(double dtFluid, int nSubsteps)
 {
     if (!(dtFluid > 0.0) || nSubsteps < 1)
         throw std::invalid_argument("advance: need dtFluid > 0 and nSubsteps >= 1");
-    const double dt = dtFluid/nSubsteps;
+    const double dt = dtFluid / nSubsteps;
     TimeStepLimit limit = criticalTimeStep();
-    if (exchange_)
-    {
+    if (exchange_) {
         // Every process refuses, or none does
         const double global = exchange_->minimum(limit.criticalStep);
         if (global < limit.criticalStep)
@@ -411,42 +402,44 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (dt > limit.criticalStep) throw UnstableTimeStep(dt, limit);
     if (particles_.hasFluidForces())
         std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
-    if (exchange_)
-    {
+    if (exchange_) {
         // As one system: a change anywhere rebuilds (and re-evaluates) all
-        if (exchange_->any(!listValid_)) redistribute();
-        else refreshGhosts();
+        if (exchange_->any(!listValid_))
+            redistribute();
+        else
+            refreshGhosts();
         if (exchange_->any(!forcesValid_)) forcesValid_ = false;
-    }
-    else if (!listValid_) rebuild();
+    } else if (!listValid_)
+        rebuild();
     if (particles_.hasFluidForces()) prepareDragKicks(dt);
-    if (!forcesValid_)
-    {
+    if (!forcesValid_) {
         computeForces(0.0); // evaluate only: the history must not advance
         forcesValid_ = true;
     }
     // Velocity Verlet with the closing half kick of one step merged into
     // the opening half kick of the next; velocities are synchronised with
     // positions again when advance returns.
-    const double rebuildDistance2 = 0.25*skin()*skin();
-    double moved2 = kickDrift(0.5*dt, dt, true);
-    for (int s = 0; s < nSubsteps; ++s)
-    {
+    const double rebuildDistance2 = 0.25 * skin() * skin();
+    double moved2 = kickDrift(0.5 * dt, dt, true);
+    for (int s = 0; s < nSubsteps; ++s) {
         // The rebuild re-sorts the body forces set by kickDrift with the rest.
         bool rebuildNow = moved2 > rebuildDistance2;
-        if (exchange_)
-        {
+        if (exchange_) {
             rebuildNow = exchange_->any(rebuildNow);
-            if (rebuildNow) redistribute();
-            else refreshGhosts();
-        }
-        else if (rebuildNow) rebuild();
+            if (rebuildNow)
+                redistribute();
+            else
+                refreshGhosts();
+        } else if (rebuildNow)
+            rebuild();
         // re-sorted (and, distributed, particles arrived with their drag)
         if (rebuildNow && particles_.hasFluidForces()) prepareDragKicks(dt);
         addContactForces(dt);
         time_ += dt;
-        if (s + 1 < nSubsteps) moved2 = kickDrift(dt, dt, true);
-        else kickDrift(0.5*dt, 0.0, false);
+        if (s + 1 < nSubsteps)
+            moved2 = kickDrift(dt, dt, true);
+        else
+            kickDrift(0.5 * dt, 0.0, false);
     }
     dragTime_ = dtFluid;
     for (Vector& x : particles_.position) box_.wrap(x);
@@ -454,7 +447,7 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
 
 // ---- domain decomposition ---------------------------------------------------
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::setDomainExchange(DomainExchange<Dim>* exchange)
 {
     if (exchange && !(config_.skin > 0.0))
@@ -465,7 +458,7 @@ void System<Dim>::setDomainExchange(DomainExchange<Dim>* exchange)
     listValid_ = false;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::dropGhosts()
 {
     if (ghosts_ == 0) return;
@@ -478,7 +471,7 @@ void System<Dim>::dropGhosts()
     listValid_ = false;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::appendGhost(const GhostParticle<Dim>& g)
 {
     Particles<Dim>& p = particles_;
@@ -495,8 +488,7 @@ void System<Dim>::appendGhost(const GhostParticle<Dim>& g)
     p.angularVelocity[k] = g.state.angularVelocity;
     p.force[k] = Vector::Zero();
     p.torque[k] = SpinTraits<Dim>::zero();
-    if (p.hasFluidForces())
-    {
+    if (p.hasFluidForces()) {
         p.dragCoefficient[k] = 0.0;
         p.fluidVelocity[k] = Vector::Zero();
         p.externalForce[k] = Vector::Zero();
@@ -505,18 +497,18 @@ void System<Dim>::appendGhost(const GhostParticle<Dim>& g)
     ++ghosts_;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::refreshGhosts()
 {
     std::vector<GhostState<Dim>> states(ghosts_);
     exchange_->updateGhosts(*this, states);
     if (states.size() != ghosts_)
-        throw std::logic_error("DomainExchange::updateGhosts gave " + std::to_string(states.size())
-                               + " ghost states for " + std::to_string(ghosts_) + " ghosts");
+        throw std::logic_error("DomainExchange::updateGhosts gave " +
+                               std::to_string(states.size()) + " ghost states for " +
+                               std::to_string(ghosts_) + " ghosts");
     Particles<Dim>& p = particles_;
     const std::size_t owned = size();
-    for (std::size_t g = 0; g < ghosts_; ++g)
-    {
+    for (std::size_t g = 0; g < ghosts_; ++g) {
         p.position[owned + g] = states[g].position;
         box_.wrap(p.position[owned + g]);
         p.velocity[owned + g] = states[g].velocity;
@@ -524,7 +516,7 @@ void System<Dim>::refreshGhosts()
     }
 }
 
-template<int Dim>
+template <int Dim>
 ParticleRecord<Dim> System<Dim>::particleRecord(std::size_t i) const
 {
     if (i >= size()) throw std::out_of_range("particleRecord: bad index");
@@ -540,8 +532,7 @@ ParticleRecord<Dim> System<Dim>::particleRecord(std::size_t i) const
     r.force = p.force[i];
     r.angularVelocity = p.angularVelocity[i];
     r.torque = p.torque[i];
-    if (p.hasFluidForces())
-    {
+    if (p.hasFluidForces()) {
         r.dragCoefficient = p.dragCoefficient[i];
         r.fluidVelocity = p.fluidVelocity[i];
         r.externalForce = p.externalForce[i];
@@ -550,11 +541,10 @@ ParticleRecord<Dim> System<Dim>::particleRecord(std::size_t i) const
     return r;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::redistribute()
 {
-    if (!exchange_)
-    {
+    if (!exchange_) {
         rebuild();
         return;
     }
@@ -571,16 +561,14 @@ void System<Dim>::redistribute()
     Migration<Dim> migration;
     exchange_->migrate(*this, history, migration);
     std::vector<char> remove(p.size(), 0);
-    for (std::size_t i : migration.leaving)
-    {
+    for (std::size_t i : migration.leaving) {
         if (i >= size())
-            throw std::out_of_range("DomainExchange::migrate: leaving index " + std::to_string(i)
-                                    + " >= particle count " + std::to_string(size()));
+            throw std::out_of_range("DomainExchange::migrate: leaving index " + std::to_string(i) +
+                                    " >= particle count " + std::to_string(size()));
         remove[i] = 1;
     }
     if (!migration.leaving.empty()) eraseMarked(remove);
-    for (const ParticleRecord<Dim>& r : migration.arriving)
-    {
+    for (const ParticleRecord<Dim>& r : migration.arriving) {
         const Index i = insertOwned();
         p.id[i] = r.id;
         p.radius[i] = r.radius;
@@ -593,18 +581,18 @@ void System<Dim>::redistribute()
         p.force[i] = r.force;
         p.angularVelocity[i] = r.angularVelocity;
         p.torque[i] = r.torque;
-        const bool fluid = r.dragCoefficient != 0.0 || r.fluidVelocity != Vector::Zero()
-                        || r.externalForce != Vector::Zero() || r.dragImpulse != Vector::Zero();
+        const bool fluid = r.dragCoefficient != 0.0 || r.fluidVelocity != Vector::Zero() ||
+                           r.externalForce != Vector::Zero() || r.dragImpulse != Vector::Zero();
         if (fluid) ensureFluidArrays();
-        if (p.hasFluidForces())
-        {
+        if (p.hasFluidForces()) {
             p.dragCoefficient[i] = r.dragCoefficient;
             p.fluidVelocity[i] = r.fluidVelocity;
             p.externalForce[i] = r.externalForce;
             p.dragImpulse[i] = r.dragImpulse;
         }
     }
-    history.insert(history.end(), migration.arrivingHistory.begin(), migration.arrivingHistory.end());
+    history.insert(history.end(), migration.arrivingHistory.begin(),
+                   migration.arrivingHistory.end());
 
     // Owned particles re-sorted in cell order before the ghosts are made:
     // the exchange keeps their indices until the next rebuild
@@ -612,11 +600,10 @@ void System<Dim>::redistribute()
     auto reachOf = [&] {
         double largestReach = 0.0;
         for (double r : reachRadius()) largestReach = std::max(largestReach, r);
-        return 2.0*largestReach + skinLength;
+        return 2.0 * largestReach + skinLength;
     };
     neighbours_ = NeighbourList<Dim>();
-    if (config_.sortParticles && size() > 1)
-    {
+    if (config_.sortParticles && size() > 1) {
         neighbours_.bin(p.position, box_, reachOf());
         const std::vector<Index>& order = neighbours_.cellOrder();
         const std::size_t owned = size();

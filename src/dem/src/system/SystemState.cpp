@@ -14,45 +14,64 @@ namespace slurry::dem {
 namespace {
 
 // Stretch <-> record, 2D scalar in stretch[0], 3D vector.
-inline void storeStretch(double s, std::array<double, 3>& out) { out = {s, 0.0, 0.0}; }
-inline void storeStretch(const Vec3& s, std::array<double, 3>& out) { out = {s.x(), s.y(), s.z()}; }
-inline void loadStretch(const std::array<double, 3>& in, double& s) { s = in[0]; }
-inline void loadStretch(const std::array<double, 3>& in, Vec3& s) { s = Vec3(in[0], in[1], in[2]); }
+inline void storeStretch(double s, std::array<double, 3>& out)
+{
+    out = {s, 0.0, 0.0};
+}
+inline void storeStretch(const Vec3& s, std::array<double, 3>& out)
+{
+    out = {s.x(), s.y(), s.z()};
+}
+inline void loadStretch(const std::array<double, 3>& in, double& s)
+{
+    s = in[0];
+}
+inline void loadStretch(const std::array<double, 3>& in, Vec3& s)
+{
+    s = Vec3(in[0], in[1], in[2]);
+}
 
-inline bool finite(double s) { return std::isfinite(s); }
-inline bool finite(const Vec3& s) { return s.allFinite(); }
+inline bool finite(double s)
+{
+    return std::isfinite(s);
+}
+inline bool finite(const Vec3& s)
+{
+    return s.allFinite();
+}
 
 } // namespace
 
-template<int Dim>
+template <int Dim>
 double System<Dim>::rotationalKineticEnergy() const
 {
     double energy = 0.0;
     for (std::size_t i = 0; i < size(); ++i)
-        energy += 0.5*spinSquaredNorm(particles_.angularVelocity[i])/particles_.inverseInertia[i];
+        energy +=
+            0.5 * spinSquaredNorm(particles_.angularVelocity[i]) / particles_.inverseInertia[i];
     return energy;
 }
 
-template<int Dim>
+template <int Dim>
 double System<Dim>::kineticEnergy() const
 {
     double energy = rotationalKineticEnergy();
     for (std::size_t i = 0; i < size(); ++i)
-        energy += 0.5*particles_.velocity[i].squaredNorm()/particles_.inverseMass[i];
+        energy += 0.5 * particles_.velocity[i].squaredNorm() / particles_.inverseMass[i];
     return energy;
 }
 
-template<int Dim>
+template <int Dim>
 typename System<Dim>::Vector System<Dim>::momentum() const
 {
     Vector total = Vector::Zero();
     for (std::size_t i = 0; i < size(); ++i)
-        total += particles_.velocity[i]/particles_.inverseMass[i];
+        total += particles_.velocity[i] / particles_.inverseMass[i];
     return total;
 }
 
-template<int Dim>
-template<class Visit>
+template <int Dim>
+template <class Visit>
 void System<Dim>::forEachListedPair(Visit&& visit) const
 {
     // The pairs of the last list, also after particles were added or
@@ -61,48 +80,43 @@ void System<Dim>::forEachListedPair(Visit&& visit) const
     constexpr Index invalid = NeighbourList<Dim>::invalidIndex;
     const std::size_t rows = neighbours_.pairStart.empty() ? 0 : neighbours_.pairStart.size() - 1;
     if (rows == 0 || listToCurrent_.size() != rows) return;
-    for (std::size_t a = 0; a < rows; ++a)
-    {
+    for (std::size_t a = 0; a < rows; ++a) {
         const Index i = listToCurrent_[a];
         if (i == invalid) continue;
-        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k)
-        {
+        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k) {
             const Index j = listToCurrent_[neighbours_.pairPartner[k]];
             if (j != invalid) visit(i, j);
         }
     }
-    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
-    {
+    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k) {
         const Index i = listToCurrent_[neighbours_.wallParticle[k]];
         if (i != invalid) visit(i, ~Index(0) - neighbours_.wallIndex[k]);
     }
 }
 
-template<int Dim>
+template <int Dim>
 bool System<Dim>::touchesWall(std::size_t i, std::size_t wall) const
 {
     // at the particle's wrapped position, as the wall force sees it
     Vector x = particles_.position[i];
     box_.wrap(x);
     const Vector q = closestPoint(config_.walls[wall], x);
-    return (x - q).squaredNorm() < particles_.radius[i]*particles_.radius[i];
+    return (x - q).squaredNorm() < particles_.radius[i] * particles_.radius[i];
 }
 
-template<int Dim>
+template <int Dim>
 std::vector<int> System<Dim>::contactsPerParticle() const
 {
     std::vector<int> count(size(), 0);
     const Particles<Dim>& p = particles_;
     const std::size_t n = p.size();
     forEachListedPair([&](Index i, Index j) {
-        if (j >= n)
-        {
+        if (j >= n) {
             if (touchesWall(i, ~Index(0) - j)) ++count[i];
             return;
         }
         const double touch = p.radius[i] + p.radius[j];
-        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
-        {
+        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch * touch) {
             if (i < size()) ++count[i];
             if (j < size()) ++count[j]; // not a ghost
         }
@@ -110,7 +124,7 @@ std::vector<int> System<Dim>::contactsPerParticle() const
     return count;
 }
 
-template<int Dim>
+template <int Dim>
 ContactCounts System<Dim>::contactCounts() const
 {
     // A pair with a ghost is counted by the process owning the lower id,
@@ -119,8 +133,7 @@ ContactCounts System<Dim>::contactCounts() const
     const Particles<Dim>& p = particles_;
     const std::size_t n = p.size();
     forEachListedPair([&](Index i, Index j) {
-        if (j >= n)
-        {
+        if (j >= n) {
             if (touchesWall(i, ~Index(0) - j)) ++counts.particleWall;
             return;
         }
@@ -128,20 +141,19 @@ ContactCounts System<Dim>::contactCounts() const
         if (ghostI && ghostJ) return;
         if ((ghostI || ghostJ) && p.id[ghostI ? i : j] < p.id[ghostI ? j : i]) return;
         const double touch = p.radius[i] + p.radius[j];
-        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch*touch)
+        if (box_.minimumImage(p.position[i] - p.position[j]).squaredNorm() < touch * touch)
             ++counts.particleParticle;
     });
     return counts;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::checkFinite() const
 {
     const Particles<Dim>& p = particles_;
-    for (std::size_t i = 0; i < size(); ++i)
-    {
-        if (p.position[i].allFinite() && p.velocity[i].allFinite() && p.force[i].allFinite()
-            && finite(p.angularVelocity[i]))
+    for (std::size_t i = 0; i < size(); ++i) {
+        if (p.position[i].allFinite() && p.velocity[i].allFinite() && p.force[i].allFinite() &&
+            finite(p.angularVelocity[i]))
             continue;
         std::ostringstream message;
         message << "DEM particle id " << p.id[i] << " has a non-finite state: position ("
@@ -151,13 +163,13 @@ void System<Dim>::checkFinite() const
     }
 }
 
-template<int Dim>
+template <int Dim>
 std::size_t System<Dim>::memoryBytes() const
 {
-    return particles_.bytes() + neighbours_.bytes() + listToCurrent_.capacity()*sizeof(Index);
+    return particles_.bytes() + neighbours_.bytes() + listToCurrent_.capacity() * sizeof(Index);
 }
 
-template<int Dim>
+template <int Dim>
 std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
 {
     // From the last list, also when particles were added or removed since
@@ -168,12 +180,10 @@ std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
     const std::size_t rows = neighbours_.pairStart.empty() ? 0 : neighbours_.pairStart.size() - 1;
     if (rows == 0 || listToCurrent_.size() != rows) return records;
     const auto& ids = particles_.id;
-    for (std::size_t a = 0; a < rows; ++a)
-    {
+    for (std::size_t a = 0; a < rows; ++a) {
         const Index i = listToCurrent_[a];
         if (i == invalid) continue;
-        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k)
-        {
+        for (Index k = neighbours_.pairStart[a]; k < neighbours_.pairStart[a + 1]; ++k) {
             const Index j = listToCurrent_[neighbours_.pairPartner[k]];
             if (j == invalid || Traits::isZero(neighbours_.pairHistory[k])) continue;
             ContactHistoryRecord r{ids[i], ids[j], false, {}};
@@ -181,8 +191,7 @@ std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
             records.push_back(r);
         }
     }
-    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k)
-    {
+    for (std::size_t k = 0; k < neighbours_.wallParticle.size(); ++k) {
         const Index i = listToCurrent_[neighbours_.wallParticle[k]];
         if (i == invalid || Traits::isZero(neighbours_.wallHistory[k])) continue;
         ContactHistoryRecord r{ids[i], std::int64_t(neighbours_.wallIndex[k]), true, {}};
@@ -192,11 +201,10 @@ std::vector<ContactHistoryRecord> System<Dim>::exportContactHistory() const
     return records;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::importContactHistory(const std::vector<ContactHistoryRecord>& records)
 {
-    if (exchange_)
-    {
+    if (exchange_) {
         // Partners may be ghosts that only the next rebuild brings
         pendingHistory_.insert(pendingHistory_.end(), records.begin(), records.end());
         listValid_ = false;
@@ -206,7 +214,7 @@ void System<Dim>::importContactHistory(const std::vector<ContactHistoryRecord>& 
     applyHistory(records);
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::applyHistory(const std::vector<ContactHistoryRecord>& records)
 {
     using Traits = TangentialHistoryTraits<Dim>;
@@ -225,14 +233,12 @@ void System<Dim>::applyHistory(const std::vector<ContactHistoryRecord>& records)
     std::vector<Index> firstWallPair(n + 1, Index(neighbours_.wallParticle.size()));
     for (std::size_t m = neighbours_.wallParticle.size(); m-- > 0;)
         firstWallPair[neighbours_.wallParticle[m]] = Index(m);
-    for (const ContactHistoryRecord& r : records)
-    {
+    for (const ContactHistoryRecord& r : records) {
         const Index i = find(r.particle);
         if (i == invalid) continue;
         TangentialHistory<Dim> stretch;
         loadStretch(r.stretch, stretch);
-        if (r.isWall)
-        {
+        if (r.isWall) {
             for (std::size_t k = firstWallPair[i];
                  k < neighbours_.wallParticle.size() && neighbours_.wallParticle[k] == i; ++k)
                 if (std::int64_t(neighbours_.wallIndex[k]) == r.partner)
@@ -248,14 +254,16 @@ void System<Dim>::applyHistory(const std::vector<ContactHistoryRecord>& records)
     }
 }
 
-template<int Dim>
+template <int Dim>
 SystemState<Dim> System<Dim>::exportState() const
 {
     // Owned particles only; with ghosts (a distributed System) the list is
     // not this state's alone, so no reference positions: an import rebuilds
     const Particles<Dim>& p = particles_;
     const auto n = std::ptrdiff_t(size());
-    auto owned = [n](const auto& array) { return std::decay_t<decltype(array)>(array.begin(), array.begin() + n); };
+    auto owned = [n](const auto& array) {
+        return std::decay_t<decltype(array)>(array.begin(), array.begin() + n);
+    };
     SystemState<Dim> s;
     s.time = time_;
     s.id = owned(p.id);
@@ -277,7 +285,7 @@ SystemState<Dim> System<Dim>::exportState() const
     return s;
 }
 
-template<int Dim>
+template <int Dim>
 void System<Dim>::importState(const SystemState<Dim>& s)
 {
     Particles<Dim>& p = particles_;
@@ -299,17 +307,14 @@ void System<Dim>::importState(const SystemState<Dim>& s)
     neighbours_ = NeighbourList<Dim>();
     listValid_ = false;
     forcesValid_ = false;
-    if (!exchange_ && s.referencePosition.size() == p.size() && s.forcesValid)
-    {
+    if (!exchange_ && s.referencePosition.size() == p.size() && s.forcesValid) {
         // Rebuild the list exactly as it was: from the positions it was
         // built at, in the same (already cell-sorted, so kept) order.
         p.position = s.referencePosition;
         rebuild();
         p.position = s.position;
         forcesValid_ = true;
-    }
-    else if (s.forcesValid && s.referencePosition.empty() && p.size() > 0)
-    {
+    } else if (s.forcesValid && s.referencePosition.empty() && p.size() > 0) {
         // Forces of the current positions (a distributed run's output):
         // a list of this System's own, the forces kept
         if (!exchange_) rebuild();

@@ -14,9 +14,8 @@ std::string describe(double requested, const TimeStepLimit& limit)
 {
     std::ostringstream message;
     message << "DEM time step " << requested << " s exceeds the critical step "
-            << limit.criticalStep << " s set by " << limit.mechanism
-            << "; use at least " << static_cast<long long>(requested/limit.criticalStep) + 1
-            << " times more substeps";
+            << limit.criticalStep << " s set by " << limit.mechanism << "; use at least "
+            << static_cast<long long>(requested / limit.criticalStep) + 1 << " times more substeps";
     return message.str();
 }
 
@@ -26,29 +25,24 @@ UnstableTimeStep::UnstableTimeStep(double requestedStep, const TimeStepLimit& li
     : std::runtime_error(describe(requestedStep, limit)), requested_(requestedStep), limit_(limit)
 {}
 
-TimeStepLimit criticalTimeStep(const ContactSettings& contact,
-                               const TimeStepGuardSettings& guard, double viscosity,
-                               double smallestMass, double smallestRadius)
+TimeStepLimit criticalTimeStep(const ContactSettings& contact, const TimeStepGuardSettings& guard,
+                               double viscosity, double smallestMass, double smallestRadius)
 {
-    const double pairMass = 0.5*smallestMass;
-    const double pairRadius = 0.5*smallestRadius;
+    const double pairMass = 0.5 * smallestMass;
+    const double pairRadius = 0.5 * smallestRadius;
     TimeStepLimit limit;
-    if (contact.normalModel == NormalModel::hertz)
-    {
-        const double tc = makeHertzNormal(contact).collisionTime(
-            pairMass, pairRadius, contact.maximumImpactSpeed);
-        limit = {tc/guard.stepsPerCollision, "Hertz contact"};
-    }
-    else
-    {
+    if (contact.normalModel == NormalModel::hertz) {
+        const double tc = makeHertzNormal(contact).collisionTime(pairMass, pairRadius,
+                                                                 contact.maximumImpactSpeed);
+        limit = {tc / guard.stepsPerCollision, "Hertz contact"};
+    } else {
         const double tc = makeLinearNormal(contact).collisionTime(pairMass);
-        limit = {tc/guard.stepsPerCollision, "linear contact"};
+        limit = {tc / guard.stepsPerCollision, "linear contact"};
     }
-    if (contact.lubrication)
-    {
-        const double gap = contact.roughnessRatio*smallestRadius;
-        const double damping = 6.0*pi*viscosity*smallestRadius*smallestRadius/gap;
-        const double lubricationStep = guard.dampingStepFraction*2.0*smallestMass/damping;
+    if (contact.lubrication) {
+        const double gap = contact.roughnessRatio * smallestRadius;
+        const double damping = 6.0 * pi * viscosity * smallestRadius * smallestRadius / gap;
+        const double lubricationStep = guard.dampingStepFraction * 2.0 * smallestMass / damping;
         if (lubricationStep < limit.criticalStep)
             limit = {lubricationStep, "lubrication damping at the roughness gap"};
     }

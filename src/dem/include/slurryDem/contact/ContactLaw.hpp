@@ -13,7 +13,7 @@
 namespace slurry::dem {
 
 // One contact as seen by the law.
-template<int Dim>
+template <int Dim>
 struct ContactState
 {
     Vec<Dim> normal;           // unit, from the partner towards particle i
@@ -24,21 +24,21 @@ struct ContactState
     double roughnessGap;       // h_min floor of the lubrication part
 };
 
-template<int Dim>
+template <int Dim>
 struct ContactForce
 {
     Vec<Dim> total;      // force on particle i
     Vec<Dim> tangential; // its tangential part (gives the torques)
 };
 
-template<class Normal, class Tangential, class Lubrication>
+template <class Normal, class Tangential, class Lubrication>
 struct ContactLaw
 {
     Normal normal;
     Tangential tangential;
     Lubrication lubrication;
 
-    template<int Dim>
+    template <int Dim>
     ContactForce<Dim> operator()(const ContactState<Dim>& c, double dt,
                                  TangentialHistory<Dim>& history) const
     {
@@ -46,32 +46,27 @@ struct ContactLaw
         const double approachSpeed = -normalSpeed;
         double normalForce = 0.0;
         Vec<Dim> tangentialForce = Vec<Dim>::Zero();
-        if (c.gap < 0.0)
-        {
+        if (c.gap < 0.0) {
             const NormalResponse r =
                 normal(-c.gap, approachSpeed, c.effectiveMass, c.effectiveRadius);
             normalForce = r.force;
-            if constexpr (Tangential::keepsHistory)
-            {
-                const Vec<Dim> slip = c.relativeVelocity - normalSpeed*c.normal;
+            if constexpr (Tangential::keepsHistory) {
+                const Vec<Dim> slip = c.relativeVelocity - normalSpeed * c.normal;
                 // The Coulomb cap uses the elastic force only: the fluid film
                 // carries no friction.
                 tangentialForce = tangential.template operator()<Dim>(
-                    history, c.normal, slip, dt, r.tangentialStiffness,
-                    r.tangentialDamping, normalForce);
+                    history, c.normal, slip, dt, r.tangentialStiffness, r.tangentialDamping,
+                    normalForce);
             }
-        }
-        else if constexpr (Tangential::keepsHistory)
-        {
+        } else if constexpr (Tangential::keepsHistory) {
             history = TangentialHistoryTraits<Dim>::zero(); // contact broken
         }
-        if constexpr (Lubrication::active)
-        {
-            const double minimumGap = lubrication.minimumGap(
-                c.roughnessGap, std::abs(approachSpeed), c.effectiveRadius);
+        if constexpr (Lubrication::active) {
+            const double minimumGap =
+                lubrication.minimumGap(c.roughnessGap, std::abs(approachSpeed), c.effectiveRadius);
             normalForce += lubrication(c.gap, approachSpeed, c.effectiveRadius, minimumGap);
         }
-        return {normalForce*c.normal + tangentialForce, tangentialForce};
+        return {normalForce * c.normal + tangentialForce, tangentialForce};
     }
 };
 

@@ -24,9 +24,9 @@ struct ContactSettings
     // linearStiffnessFromCollisionTime to give a collision time instead.
     double normalStiffness = 1.0e4;
     // Linear law: k_t / k_n (2/7 makes tangential and normal periods match).
-    double tangentialStiffnessRatio = 2.0/7.0;
+    double tangentialStiffnessRatio = 2.0 / 7.0;
     // Hertz law (and the elastohydrodynamic gap): quartz-like sand.
-    double youngModulus = 7.0e10;   // [Pa]
+    double youngModulus = 7.0e10; // [Pa]
     double poissonRatio = 0.25;
 
     TangentialModel tangentialModel = TangentialModel::coulombSpring;

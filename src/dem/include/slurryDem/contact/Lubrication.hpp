@@ -33,7 +33,7 @@ struct NoLubrication
 struct ApparentRadiusLubrication
 {
     static constexpr bool active = true;
-    double viscosity;             // mu [Pa s]
+    double viscosity; // mu [Pa s]
     // 0.37 (mu / Y*)^(2/5), or 0 to use the roughness gap alone.
     double elastohydrodynamicScale;
 
@@ -43,12 +43,12 @@ struct ApparentRadiusLubrication
         if (elastohydrodynamicScale == 0.0) return roughnessGap;
         // Compare fifth powers first: the pow() is needed only when the
         // elastohydrodynamic film is the thicker one.
-        const double s2 = approachSpeed*approachSpeed;
-        const double r3 = effectiveRadius*effectiveRadius*effectiveRadius;
-        const double scale2 = elastohydrodynamicScale*elastohydrodynamicScale;
-        const double ehd5 = scale2*scale2*elastohydrodynamicScale*s2*r3;
-        const double rough2 = roughnessGap*roughnessGap;
-        if (rough2*rough2*roughnessGap >= ehd5) return roughnessGap;
+        const double s2 = approachSpeed * approachSpeed;
+        const double r3 = effectiveRadius * effectiveRadius * effectiveRadius;
+        const double scale2 = elastohydrodynamicScale * elastohydrodynamicScale;
+        const double ehd5 = scale2 * scale2 * elastohydrodynamicScale * s2 * r3;
+        const double rough2 = roughnessGap * roughnessGap;
+        if (rough2 * rough2 * roughnessGap >= ehd5) return roughnessGap;
         return std::pow(ehd5, 0.2);
     }
 
@@ -56,15 +56,15 @@ struct ApparentRadiusLubrication
     double operator()(double gap, double approachSpeed, double effectiveRadius,
                       double minimumGap) const
     {
-        return 6.0*pi*viscosity*effectiveRadius*effectiveRadius*approachSpeed
-              /std::max(gap, minimumGap);
+        return 6.0 * pi * viscosity * effectiveRadius * effectiveRadius * approachSpeed /
+               std::max(gap, minimumGap);
     }
 };
 
 // Scale factor of the elastohydrodynamic gap for viscosity mu and modulus Y*.
 inline double elastohydrodynamicScale(double viscosity, double effectiveModulus)
 {
-    return 0.37*std::pow(viscosity/effectiveModulus, 0.4);
+    return 0.37 * std::pow(viscosity / effectiveModulus, 0.4);
 }
 
 } // namespace slurry::dem

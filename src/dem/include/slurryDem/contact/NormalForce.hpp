@@ -15,9 +15,9 @@ namespace slurry::dem {
 // What a normal law hands to the tangential law.
 struct NormalResponse
 {
-    double force;                // along the contact normal, > 0 pushes apart
-    double tangentialStiffness;  // [N/m]
-    double tangentialDamping;    // [kg/s]
+    double force;               // along the contact normal, > 0 pushes apart
+    double tangentialStiffness; // [N/m]
+    double tangentialDamping;   // [kg/s]
 };
 
 // Damping factor beta = -ln e / sqrt(ln^2 e + pi^2) of a restitution e in (0, 1].
@@ -31,13 +31,13 @@ struct LinearNormal
     double dampingFactor;            // beta from the restitution
     double tangentialStiffnessRatio; // k_t / k_n
 
-    NormalResponse operator()(double overlap, double approachSpeed,
-                              double effectiveMass, double /*effectiveRadius*/) const
+    NormalResponse operator()(double overlap, double approachSpeed, double effectiveMass,
+                              double /*effectiveRadius*/) const
     {
-        const double damping = 2.0*dampingFactor*std::sqrt(effectiveMass*stiffness);
-        const double kt = tangentialStiffnessRatio*stiffness;
-        return {stiffness*overlap + damping*approachSpeed, kt,
-                2.0*dampingFactor*std::sqrt(effectiveMass*kt)};
+        const double damping = 2.0 * dampingFactor * std::sqrt(effectiveMass * stiffness);
+        const double kt = tangentialStiffnessRatio * stiffness;
+        return {stiffness * overlap + damping * approachSpeed, kt,
+                2.0 * dampingFactor * std::sqrt(effectiveMass * kt)};
     }
 
     // Duration of a head-on collision (independent of the impact speed).
@@ -57,22 +57,21 @@ struct HertzNormal
     double normalDampingScale;
     double tangentialDampingScale;
 
-    NormalResponse operator()(double overlap, double approachSpeed,
-                              double effectiveMass, double effectiveRadius) const
+    NormalResponse operator()(double overlap, double approachSpeed, double effectiveMass,
+                              double effectiveRadius) const
     {
-        const double contactRadius = std::sqrt(effectiveRadius*overlap); // sqrt(R* d)
+        const double contactRadius = std::sqrt(effectiveRadius * overlap); // sqrt(R* d)
         // sqrt(S m*) for both S_n and S_t share sqrt(sqrt(R* d) m*).
-        const double root = std::sqrt(contactRadius*effectiveMass);
-        const double sn = 2.0*effectiveModulus*contactRadius;
-        const double st = 8.0*effectiveShearModulus*contactRadius;
-        return {(2.0/3.0)*sn*overlap + normalDampingScale*root*approachSpeed,
-                st, tangentialDampingScale*root};
+        const double root = std::sqrt(contactRadius * effectiveMass);
+        const double sn = 2.0 * effectiveModulus * contactRadius;
+        const double st = 8.0 * effectiveShearModulus * contactRadius;
+        return {(2.0 / 3.0) * sn * overlap + normalDampingScale * root * approachSpeed, st,
+                tangentialDampingScale * root};
     }
 
     // Elastic Hertz collision time at impact speed v:
     // t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5).
-    double collisionTime(double effectiveMass, double effectiveRadius,
-                         double impactSpeed) const;
+    double collisionTime(double effectiveMass, double effectiveRadius, double impactSpeed) const;
 };
 
 } // namespace slurry::dem

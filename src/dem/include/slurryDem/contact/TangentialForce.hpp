@@ -13,13 +13,15 @@
 
 namespace slurry::dem {
 
-template<int Dim> struct TangentialHistoryTraits;
+template <int Dim>
+struct TangentialHistoryTraits;
 
-template<> struct TangentialHistoryTraits<2>
+template <>
+struct TangentialHistoryTraits<2>
 {
     using type = double;
     static Vec2 tangent(const Vec2& n) { return Vec2(-n.y(), n.x()); }
-    static Vec2 toVector(double s, const Vec2& n) { return s*tangent(n); }
+    static Vec2 toVector(double s, const Vec2& n) { return s * tangent(n); }
     static double fromVector(const Vec2& xi, const Vec2& n) { return xi.dot(tangent(n)); }
     // Seen from the other particle both n and the stretch flip: s is unchanged.
     static double swapped(double s) { return s; }
@@ -27,7 +29,8 @@ template<> struct TangentialHistoryTraits<2>
     static bool isZero(double s) { return s == 0.0; }
 };
 
-template<> struct TangentialHistoryTraits<3>
+template <>
+struct TangentialHistoryTraits<3>
 {
     using type = Vec3;
     static Vec3 toVector(const Vec3& xi, const Vec3& n)
@@ -36,10 +39,10 @@ template<> struct TangentialHistoryTraits<3>
         // its length, so a rolling contact neither gains nor loses stretch.
         const double length2 = xi.squaredNorm();
         if (length2 == 0.0) return xi;
-        Vec3 projected = xi - n*n.dot(xi);
+        Vec3 projected = xi - n * n.dot(xi);
         const double projected2 = projected.squaredNorm();
         if (projected2 == 0.0) return Vec3::Zero();
-        return projected*std::sqrt(length2/projected2);
+        return projected * std::sqrt(length2 / projected2);
     }
     static Vec3 fromVector(const Vec3& xi, const Vec3&) { return xi; }
     static Vec3 swapped(const Vec3& xi) { return -xi; }
@@ -47,7 +50,7 @@ template<> struct TangentialHistoryTraits<3>
     static bool isZero(const Vec3& xi) { return xi.isZero(0.0); }
 };
 
-template<int Dim>
+template <int Dim>
 using TangentialHistory = typename TangentialHistoryTraits<Dim>::type;
 
 // Frictionless contacts: no tangential force, history untouched.
@@ -55,9 +58,9 @@ struct NoFriction
 {
     static constexpr bool keepsHistory = false;
 
-    template<int Dim>
-    Vec<Dim> operator()(TangentialHistory<Dim>&, const Vec<Dim>&, const Vec<Dim>&,
-                        double, double, double, double) const
+    template <int Dim>
+    Vec<Dim> operator()(TangentialHistory<Dim>&, const Vec<Dim>&, const Vec<Dim>&, double, double,
+                        double, double) const
     {
         return Vec<Dim>::Zero();
     }
@@ -71,36 +74,33 @@ struct CoulombSpring
     static constexpr bool keepsHistory = true;
     double frictionCoefficient;
 
-    template<int Dim>
+    template <int Dim>
     Vec<Dim> operator()(TangentialHistory<Dim>& history, const Vec<Dim>& normal,
-                        const Vec<Dim>& slipVelocity, double dt, double stiffness,
-                        double damping, double normalForce) const
+                        const Vec<Dim>& slipVelocity, double dt, double stiffness, double damping,
+                        double normalForce) const
     {
         using Traits = TangentialHistoryTraits<Dim>;
-        if constexpr (Dim == 2)
-        {
+        if constexpr (Dim == 2) {
             // In 2D everything lies along the tangent t: scalars suffice.
             const Vec2 t = Traits::tangent(normal);
             const double slip = slipVelocity.dot(t);
-            double stretch = history + slip*dt;
-            double force = -stiffness*stretch - damping*slip;
-            const double limit = frictionCoefficient*std::max(normalForce, 0.0);
-            if (std::abs(force) > limit)
-            {
+            double stretch = history + slip * dt;
+            double force = -stiffness * stretch - damping * slip;
+            const double limit = frictionCoefficient * std::max(normalForce, 0.0);
+            if (std::abs(force) > limit) {
                 force = std::copysign(limit, force);
-                stretch = -(force + damping*slip)/stiffness;
+                stretch = -(force + damping * slip) / stiffness;
             }
             history = stretch;
-            return force*t;
+            return force * t;
         }
-        Vec<Dim> stretch = Traits::toVector(history, normal) + slipVelocity*dt;
-        Vec<Dim> force = -stiffness*stretch - damping*slipVelocity;
-        const double limit = frictionCoefficient*std::max(normalForce, 0.0);
+        Vec<Dim> stretch = Traits::toVector(history, normal) + slipVelocity * dt;
+        Vec<Dim> force = -stiffness * stretch - damping * slipVelocity;
+        const double limit = frictionCoefficient * std::max(normalForce, 0.0);
         const double force2 = force.squaredNorm();
-        if (force2 > limit*limit)
-        {
-            force *= limit/std::sqrt(force2);
-            stretch = -(force + damping*slipVelocity)/stiffness;
+        if (force2 > limit * limit) {
+            force *= limit / std::sqrt(force2);
+            stretch = -(force + damping * slipVelocity) / stiffness;
         }
         history = Traits::fromVector(stretch, normal);
         return force;

@@ -11,7 +11,7 @@
 
 namespace slurry::dem {
 
-template<int Dim>
+template <int Dim>
 struct PeriodicBox
 {
     Vec<Dim> lower = Vec<Dim>::Zero();
@@ -20,7 +20,8 @@ struct PeriodicBox
 
     bool anyPeriodic() const
     {
-        for (bool p : periodic) if (p) return true;
+        for (bool p : periodic)
+            if (p) return true;
         return false;
     }
 
@@ -30,12 +31,13 @@ struct PeriodicBox
     // Shortest image of a separation; valid while |d| < one box length.
     Vec<Dim> minimumImage(Vec<Dim> d) const
     {
-        for (int a = 0; a < Dim; ++a)
-        {
+        for (int a = 0; a < Dim; ++a) {
             if (!periodic[a]) continue;
             const double length = upper[a] - lower[a];
-            if (d[a] > 0.5*length) d[a] -= length;
-            else if (d[a] < -0.5*length) d[a] += length;
+            if (d[a] > 0.5 * length)
+                d[a] -= length;
+            else if (d[a] < -0.5 * length)
+                d[a] += length;
         }
         return d;
     }
@@ -43,13 +45,11 @@ struct PeriodicBox
     // Bring a position back into [lower, upper) along periodic axes.
     void wrap(Vec<Dim>& x) const
     {
-        for (int a = 0; a < Dim; ++a)
-        {
+        for (int a = 0; a < Dim; ++a) {
             if (!periodic[a]) continue;
             const double length = upper[a] - lower[a];
-            if (x[a] < lower[a] || x[a] >= upper[a])
-            {
-                x[a] -= length*std::floor((x[a] - lower[a])/length);
+            if (x[a] < lower[a] || x[a] >= upper[a]) {
+                x[a] -= length * std::floor((x[a] - lower[a]) / length);
                 // Rounding can land exactly on upper.
                 if (x[a] >= upper[a]) x[a] = lower[a];
             }

@@ -4,9 +4,9 @@
 // Particles are binned into cells at least one interaction reach plus skin
 // wide; the System re-sorts its arrays in cell order (locality) and the
 // list is rebuilt only when some particle has moved more than half the skin
-// since the last build (System checks it while drifting). Pairs are stored once (j > i) in compressed rows,
-// with the tangential history of each pair in a parallel flat array, and
-// history is carried over to the new list by particle index mapping.
+// since the last build (System checks it while drifting). Pairs are stored once (j > i) in
+// compressed rows, with the tangential history of each pair in a parallel flat array, and history
+// is carried over to the new list by particle index mapping.
 
 #pragma once
 
@@ -20,7 +20,7 @@
 
 namespace slurry::dem {
 
-template<int Dim>
+template <int Dim>
 class NeighbourList
 {
 public:
@@ -29,8 +29,7 @@ public:
 
     // Bins the positions into cells for a reach (largest sum of apparent
     // radii plus skin); returns the particle indices in cell order.
-    void bin(const std::vector<Vec<Dim>>& positions, const PeriodicBox<Dim>& box,
-             double reach);
+    void bin(const std::vector<Vec<Dim>>& positions, const PeriodicBox<Dim>& box, double reach);
 
     const std::vector<Index>& cellOrder() const { return cellMembers_; }
 

@@ -34,10 +34,11 @@
 
 namespace slurry::dem {
 
-template<int Dim> class System;
+template <int Dim>
+class System;
 
 // Everything an owned particle carries to its new owner.
-template<int Dim>
+template <int Dim>
 struct ParticleRecord
 {
     ParticleId id = 0;
@@ -51,7 +52,7 @@ struct ParticleRecord
 };
 
 // The part of a ghost's state overwritten at every substep.
-template<int Dim>
+template <int Dim>
 struct GhostState
 {
     Vec<Dim> position = Vec<Dim>::Zero(), velocity = Vec<Dim>::Zero();
@@ -59,7 +60,7 @@ struct GhostState
 };
 
 // A ghost as created at a rebuild.
-template<int Dim>
+template <int Dim>
 struct GhostParticle
 {
     ParticleId id = 0;
@@ -68,15 +69,15 @@ struct GhostParticle
 };
 
 // What migrate() decides.
-template<int Dim>
+template <int Dim>
 struct Migration
 {
-    std::vector<std::size_t> leaving;             // owned indices sent away
-    std::vector<ParticleRecord<Dim>> arriving;    // become owned here
+    std::vector<std::size_t> leaving;                  // owned indices sent away
+    std::vector<ParticleRecord<Dim>> arriving;         // become owned here
     std::vector<ContactHistoryRecord> arrivingHistory; // their contacts
 };
 
-template<int Dim>
+template <int Dim>
 class DomainExchange
 {
 public:
@@ -99,13 +100,11 @@ public:
     // After migrate: the ghosts this process needs with their current
     // state. The exchange remembers which owned particles it sent where
     // (indices are stable until the next rebuild) for updateGhosts.
-    virtual void makeGhosts(const System<Dim>& system,
-                            std::vector<GhostParticle<Dim>>& ghosts) = 0;
+    virtual void makeGhosts(const System<Dim>& system, std::vector<GhostParticle<Dim>>& ghosts) = 0;
 
     // Every substep without a rebuild: the current states of the ghosts,
     // in the order makeGhosts gave them (ghosts.size() is ghostCount()).
-    virtual void updateGhosts(const System<Dim>& system,
-                              std::vector<GhostState<Dim>>& ghosts) = 0;
+    virtual void updateGhosts(const System<Dim>& system, std::vector<GhostState<Dim>>& ghosts) = 0;
 };
 
 } // namespace slurry::dem

@@ -16,7 +16,7 @@
 
 namespace slurry::dem {
 
-template<int Dim>
+template <int Dim>
 struct ForceContext
 {
     Particles<Dim>& particles;
@@ -27,7 +27,7 @@ struct ForceContext
     double dt;             // advances the tangential history (0: evaluate only)
 };
 
-template<int Dim>
+template <int Dim>
 class ForceKernel
 {
 public:
@@ -38,7 +38,7 @@ public:
     virtual bool usesApparentRadius() const = 0;
 };
 
-template<int Dim>
+template <int Dim>
 std::unique_ptr<ForceKernel<Dim>> makeForceKernel(const ContactSettings& settings,
                                                   double viscosity);
 

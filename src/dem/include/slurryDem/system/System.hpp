@@ -42,11 +42,11 @@ public:
 
 struct ContactCounts
 {
-    std::size_t particleParticle = 0;  // overlapping pairs
-    std::size_t particleWall = 0;      // overlapping particle-wall pairs
+    std::size_t particleParticle = 0; // overlapping pairs
+    std::size_t particleWall = 0;     // overlapping particle-wall pairs
 };
 
-template<int Dim>
+template <int Dim>
 class System
 {
 public:
@@ -62,8 +62,8 @@ public:
     // ---- particles ---------------------------------------------------------
     // Adds a sphere (also in 2D: centre in the plane); returns its index.
     // apparentRadius >= radius is the lubrication reach (use radius if none).
-    Index addParticle(ParticleId id, const Vector& position, const Vector& velocity,
-                      double radius, double apparentRadius, double density);
+    Index addParticle(ParticleId id, const Vector& position, const Vector& velocity, double radius,
+                      double apparentRadius, double density);
 
     // Removes the particles at these indices (any order, duplicates
     // ignored; an index >= size() throws std::out_of_range and removes
@@ -87,7 +87,7 @@ public:
     const std::vector<double>& radii() const { return particles_.radius; }
     const std::vector<double>& apparentRadii() const { return particles_.apparentRadius; }
     double particleVolume(std::size_t i) const { return sphereVolume(particles_.radius[i]); }
-    double particleMass(std::size_t i) const { return 1.0/particles_.inverseMass[i]; }
+    double particleMass(std::size_t i) const { return 1.0 / particles_.inverseMass[i]; }
     // Index of an owned particle id (linear search), or size() if absent.
     std::size_t indexOf(ParticleId id) const;
 
@@ -115,7 +115,7 @@ public:
     double time() const { return time_; }
 
     // ---- diagnostics ---------------------------------------------------
-    double kineticEnergy() const;           // translational + rotational
+    double kineticEnergy() const; // translational + rotational
     double rotationalKineticEnergy() const;
     Vector momentum() const;
     // Overlapping contacts now, of the pairs listed at the last neighbour-
@@ -206,7 +206,7 @@ private:
     void applyHistory(const std::vector<ContactHistoryRecord>& records);
     // visit(i, j) for every pair of the last list (current indices; a wall
     // pair as j = ~0 - wall index), also after add/remove since
-    template<class Visit>
+    template <class Visit>
     void forEachListedPair(Visit&& visit) const;
     // Particle i overlaps wall piece `wall`
     bool touchesWall(std::size_t i, std::size_t wall) const;

@@ -14,12 +14,12 @@
 
 namespace slurry::dem {
 
-template<int Dim>
+template <int Dim>
 struct SystemConfig
 {
-    Vec<Dim> gravity = Vec<Dim>::Zero();   // [m/s^2]
+    Vec<Dim> gravity = Vec<Dim>::Zero(); // [m/s^2]
 
-    double fluidDensity = 1000.0;  // [kg/m^3], used by buoyancy only
+    double fluidDensity = 1000.0;   // [kg/m^3], used by buoyancy only
     double fluidViscosity = 1.0e-3; // [Pa s], used by lubrication only
     // Add -rho_f V g to every particle. Leave off when the coupling passes
     // the pressure-gradient force itself (it contains the buoyancy).

@@ -26,7 +26,7 @@ struct ContactHistoryRecord
 // Everything that determines the future of a System, in its internal
 // order, so that import + advance gives bitwise the same result as if the
 // run had never stopped.
-template<int Dim>
+template <int Dim>
 struct SystemState
 {
     double time = 0.0;

@@ -30,8 +30,8 @@ struct TimeStepGuardSettings
 
 struct TimeStepLimit
 {
-    double criticalStep;     // [s]
-    std::string mechanism;   // "linear contact", "Hertz contact", "lubrication"
+    double criticalStep;   // [s]
+    std::string mechanism; // "linear contact", "Hertz contact", "lubrication"
 };
 
 class UnstableTimeStep : public std::runtime_error
@@ -48,8 +48,7 @@ private:
 };
 
 // Smallest of the contact and lubrication limits (see the policy above).
-TimeStepLimit criticalTimeStep(const ContactSettings& contact,
-                               const TimeStepGuardSettings& guard, double viscosity,
-                               double smallestMass, double smallestRadius);
+TimeStepLimit criticalTimeStep(const ContactSettings& contact, const TimeStepGuardSettings& guard,
+                               double viscosity, double smallestMass, double smallestRadius);
 
 } // namespace slurry::dem

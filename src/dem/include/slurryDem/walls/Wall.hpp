@@ -14,7 +14,7 @@ namespace slurry::dem {
 
 enum class WallKind { plane, segment, triangle };
 
-template<int Dim>
+template <int Dim>
 struct Wall
 {
     WallKind kind;
@@ -32,11 +32,11 @@ struct Wall
 };
 
 // Point of the wall closest to x.
-template<int Dim>
+template <int Dim>
 Vec<Dim> closestPoint(const Wall<Dim>& wall, const Vec<Dim>& x);
 
 // Axis-aligned bounds of a bounded wall.
-template<int Dim>
+template <int Dim>
 void wallBounds(const Wall<Dim>& wall, Vec<Dim>& lower, Vec<Dim>& upper);
 
 } // namespace slurry::dem
