@@ -12,6 +12,24 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# CI gates (.ci/run): warnings as errors, and a Debug build under
+# AddressSanitizer + UndefinedBehaviorSanitizer. Eigen and GoogleTest come
+# in as imported targets, so their headers are system includes and their
+# warnings are not ours.
+option(SLURRY_WERROR "Treat compiler warnings as errors" OFF)
+option(SLURRY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    add_compile_options(-Wall -Wextra)
+    if(SLURRY_WERROR)
+        add_compile_options(-Werror)
+    endif()
+    if(SLURRY_SANITIZE)
+        add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                            -fno-omit-frame-pointer)
+        add_link_options(-fsanitize=address,undefined)
+    endif()
+endif()
+
 enable_testing()
 add_subdirectory(src/dem)
 add_subdirectory(applications/utilities/demDropTest)

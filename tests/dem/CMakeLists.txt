@@ -19,4 +19,5 @@ add_executable(demUnitTests
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest Threads::Threads)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)
-gtest_discover_tests(demUnitTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(demUnitTests TEST_PREFIX "dem." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit)

@@ -107,7 +107,9 @@ TYPED_TEST(ImmersedImpact, restitutionRisesMonotonicallyToDryValueAlongMasterCur
         EXPECT_LT(e, dry);
         previous = e;
         // e/e_dry within 0.15 of exp(-35/St) for 30 <= St <= 1000 (issue 3).
-        if (St >= 30.0) EXPECT_NEAR(e / dry, std::exp(-35.0 / St), 0.15) << "St " << St;
+        if (St >= 30.0) {
+            EXPECT_NEAR(e / dry, std::exp(-35.0 / St), 0.15) << "St " << St;
+        }
     }
 }
 

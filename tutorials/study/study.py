@@ -4,7 +4,7 @@ case plan, a resumable job pool, the CSV. Run through ./Allrun, which sets
 the environment; `Allrun -h` lists the options.
 
 Cases are copies of the tutorials with only the swept quantities changed:
-  periodic  20 mm segment made by tutorials/channel4mmPeriodic/makeSegment
+  periodic  20 mm segment made by etc/tools/makeSegment
             (dictionaries of tutorials/channel4mm, controlDict of
             tutorials/channel4mmPeriodic), driven by dp / 0.5 m
   full      tutorials/channel2mm or channel4mm (0.5 m, fixed pressures)
@@ -175,7 +175,7 @@ def prepare(s, d):
     if s["kind"] == "periodic":
         shutil.copy(os.path.join(TUT, "channel4mmPeriodic", "system", "controlDict"),
                     os.path.join(d, "system"))
-        run([os.path.join(TUT, "channel4mmPeriodic", "makeSegment"), f"{s['W']:g}", f"{s['cv']:g}",
+        run([os.path.join(ROOT, "etc", "tools", "makeSegment"), f"{s['W']:g}", f"{s['cv']:g}",
              f"{SEGMENT:g}", f"{s['dp']:g}", f"{REF_LENGTH:g}"], d, "log.makeSegment")
         stats = os.path.join(d, "system", "controlDict")
     else:
