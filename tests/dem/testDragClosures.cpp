@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Drag closures (slurryDem/closures/Drag.hpp) against PHYSICS.md's formulas,
+// Drag closures (slurryDem/closures/Drag.hpp) against doc/physics.md's formulas,
 // written out independently here: F = V_p beta U / (1 - eps) = K U.
 
 #include "slurryDem/closures/Drag.hpp"

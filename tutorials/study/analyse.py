@@ -807,7 +807,7 @@ def report(rows, out, mode, csv_path, work=None):
           "its cv was already an area fraction, PFC2D being 2D). Not tested here and candidates for the "
           "difference: the reference's inlet (sand fed at a fixed concentration into a channel at rest) against "
           "our segments started as a uniform random pack, discs against spheres in a slab, and its contact "
-          "parameters (not in DESIGN.md). Lubrication is not what keeps the 2 mm channel flowing: the lubrication-"
+          "parameters (not known to us). Lubrication is not what keeps the 2 mm channel flowing: the lubrication-"
           "off pairs at 2 mm flow as well (finding 5).")
     w(f"- A periodic segment is {SEGMENT * 1e3:g} mm of the {REF_LENGTH * 1e3:g} mm channel: if arches form "
       f"independently, a full channel clogs with probability 1 - (1 - p)^{REF_LENGTH / SEGMENT:g} within the same "

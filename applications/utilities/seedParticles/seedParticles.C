@@ -20,7 +20,7 @@ Description
 
     2D meshes (one cell thick, empty front and back): centres on the
     mid-plane; cv = sphere volume / (region area x depth), the slab
-    convention of DESIGN.md, reported with the 2D area fraction beside it.
+    convention of doc/physics.md, reported with the 2D area fraction beside it.
 
     Dictionary system/seedParticlesDict:
     \verbatim

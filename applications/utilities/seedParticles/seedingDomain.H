@@ -13,7 +13,7 @@ Description
 
     - 2D meshes (one empty direction): centres lie on the mid-plane of the
       slab; the region ignores the box in the empty direction and its volume
-      includes the full depth (slab convention of DESIGN.md).
+      includes the full depth (slab convention of doc/physics.md).
     - A side of the box strictly inside the mesh bounds holds the whole
       sphere in the region; a side clipped to the mesh bounds leaves the
       boundary to the mesh patches. The region volume is the exact volume of

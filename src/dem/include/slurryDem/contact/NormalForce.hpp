@@ -4,7 +4,7 @@
 // Each law turns the state of one contact (overlap, approach speed, effective
 // mass and radius) into the normal force and the tangential stiffness and
 // damping that the tangential part uses, so normal and tangential parts can
-// be composed freely (STYLE.md: compose parts, do not list combinations).
+// be composed freely (CONTRIBUTING.md: compose parts, do not list combinations).
 
 #pragma once
 

@@ -76,7 +76,7 @@ inline double spinSquaredNorm(const Vec3& s)
 
 constexpr double pi = 3.14159265358979323846;
 
-// Volume of a sphere of radius a: also the particle volume in 2D (DESIGN.md).
+// Volume of a sphere of radius a: also the particle volume in 2D (doc/physics.md).
 inline double sphereVolume(double a)
 {
     return 4.0 / 3.0 * pi * a * a * a;
