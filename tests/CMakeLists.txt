@@ -6,6 +6,13 @@ add_subdirectory(dem)
 # The pure C++ side is formatted by .clang-format (tests/format/run -i fixes)
 add_test(NAME format_cpp_side COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/run)
 set_tests_properties(format_cpp_side PROPERTIES LABELS gate TIMEOUT 120)
+# The repository is self-contained: no reference to documents outside it,
+# every relative Markdown link resolves (and the checker catches both)
+add_test(NAME selfContained_references COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfContained/run)
+add_test(NAME selfContained_checker_catches
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfContained/run --self-test)
+set_tests_properties(selfContained_references selfContained_checker_catches
+    PROPERTIES LABELS gate TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/dem/CMakeLists.txt)
     add_subdirectory(benchmarks/dem)
 endif()
