@@ -13,6 +13,10 @@ add_test(NAME selfContained_checker_catches
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfContained/run --self-test)
 set_tests_properties(selfContained_references selfContained_checker_catches
     PROPERTIES LABELS gate TIMEOUT 60)
+# etc/python/slurryfoam.py, the readers the scripts share (particles file,
+# .dat columns, dictionary entries): exact expectations on hand-written files
+add_test(NAME python_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run)
+set_tests_properties(python_readers PROPERTIES LABELS gate TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/dem/CMakeLists.txt)
     add_subdirectory(benchmarks/dem)
 endif()

@@ -21,6 +21,8 @@ import matplotlib.ticker  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 from study import (AFTER_STEADY, AVG_TIME, CV_GRID, DP_GRID, DP_LIMIT, JAM_RATIO, JAM_TIME,  # noqa: E402
                    MIN_TIME, REF_LENGTH, SEGMENT)
 
@@ -426,13 +428,13 @@ def read_series(work, name):
     if not work:
         return None
     path = os.path.join(work, "cases", name, "postProcessing", "channelStats", "0", "channelStats.dat")
-    if not os.path.isfile(path):
+    try:
+        s = slurryfoam.read_dat(path)
+    except (OSError, ValueError):
         return None
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
-    if not rows:
+    if len(s["time"]) == 0:
         return None
-    a = np.array([[float(v) for v in r[:3]] for r in rows])
-    return a[:, 0], a[:, 1], a[:, 2]
+    return s["time"], s["sand"], s["fluid"]
 
 
 def fig_full(fulls, work, out):
@@ -472,24 +474,22 @@ def invocations(work):
 def tutorial_parameters():
     """Material and model parameters, read from the tutorials' dictionaries"""
     def entry(path, key):
-        text = open(os.path.join(ROOT, "tutorials", path)).read()
-        m = re.search(rf"(?m)^\s*{key}\s+([^;]+);", text)
-        return m.group(1).strip() if m else "?"
+        return slurryfoam.read_entry(os.path.join(ROOT, "tutorials", "channel4mm", path), key, "?")
     p = {}
-    for key in ("density", "apparentRadiusRatio", "normalModel", "normalStiffness", "restitution",
-                "frictionCoefficient", "lubrication", "roughnessRatio", "tangentialModel", "rotation"):
-        p[key] = entry("channel4mm/constant/demProperties", key)
+    for key in ("density", "apparentRadiusRatio", "rotation"):
+        p[key] = entry("constant/demProperties", key)
+    for key in ("normalModel", "normalStiffness", "restitution", "frictionCoefficient", "lubrication",
+                "roughnessRatio", "tangentialModel"):
+        p[key] = entry("constant/demProperties", "contact/" + key)
     for key in ("nu", "rho"):
-        p[key] = entry("channel4mm/constant/transportProperties", key)
+        p[key] = entry("constant/transportProperties", key)
     for key in ("nSubsteps", "dragModel", "porosityModel", "porosityMin", "interpolation"):
-        p[key] = entry("channel4mm/constant/couplingProperties", key)
-    p["deltaT"] = entry("channel4mm/system/controlDict", "deltaT")
-    p["nAcross"] = entry("channel4mm/system/blockMeshDict", "nAcross")
-    p["depth"] = entry("channel4mm/system/blockMeshDict", "depth")
-    p["diameter"] = re.search(r"value\s+([^;]+);", open(os.path.join(
-        ROOT, "tutorials/channel4mm/system/seedParticlesDict")).read()).group(1)
-    g = re.search(r"(?m)^value\s+\(([^)]*)\)", open(os.path.join(ROOT, "tutorials/channel4mm/constant/g")).read())
-    p["g"] = g.group(1) if g else "?"
+        p[key] = entry("constant/couplingProperties", key)
+    p["deltaT"] = entry("system/controlDict", "deltaT")
+    p["nAcross"] = entry("system/blockMeshDict", "nAcross")
+    p["depth"] = entry("system/blockMeshDict", "depth")
+    p["diameter"] = entry("system/seedParticlesDict", "diameter/value")
+    p["g"] = entry("constant/g", "value").strip("()")
     return p
 
 

@@ -35,7 +35,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "etc", "python"))
 import densePack  # noqa: E402
+import slurryfoam  # noqa: E402
 
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
 TUT = os.path.join(ROOT, "tutorials")
@@ -228,40 +230,31 @@ def prepare(s, d):
 # ---------------------------------------------------------------- measurements
 
 def read_stats(d):
+    """postProcessing/channelStats/0 of case d and the columns of its
+    channelStats.dat by name ({} while the file has no header yet)"""
     base = os.path.join(d, "postProcessing", "channelStats", "0")
     path = os.path.join(base, "channelStats.dat")
-    rows = []
-    if os.path.isfile(path):
-        for line in open(path):
-            if line.startswith("#") or not line.strip():
-                continue
-            try:
-                rows.append([float(v) for v in line.split()])
-            except ValueError:
-                pass   # a line being written
-    return base, np.array(rows) if rows else np.zeros((0, 13))
+    try:
+        return base, slurryfoam.read_dat(path)
+    except (OSError, ValueError):
+        return base, {}
 
 
 def report_time(path):
     """time of a channelStats report file (steadyState.dat, clog.dat)"""
-    if not os.path.isfile(path):
+    try:
+        t = slurryfoam.read_dat(path)["time"]
+    except (OSError, ValueError):
         return None
-    for line in open(path):
-        if line.strip() and not line.startswith("#"):
-            return float(line.split()[0])
-    return None
+    return float(t[0]) if len(t) else None
 
 
 def read_particles(path):
-    text = open(path).read()
-    out = {}
-    for key in ("position", "velocity"):
-        m = re.search(rf"\n{key}\s+(?:List<vector>\s+)?(\d+)\s*\(\n?(.*?)\n\)", text, re.S)
-        if not m:
-            return None
-        out[key] = np.array([[float(v) for v in l.strip().strip("()").split()]
-                             for l in m.group(2).strip().splitlines()])
-    return out
+    """a particles file's arrays (position, velocity, ...), None if unreadable"""
+    try:
+        return slurryfoam.read_particles(path)
+    except (OSError, ValueError):
+        return None
 
 
 def fluctuations(d, t_from, W):
@@ -309,7 +302,7 @@ def cpu_seconds(log):
 
 
 def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
-    base, rows = read_stats(d)
+    base, stats = read_stats(d)
     res = dict(spec_key(s), name=case_name(s), group=s["group"], seeding=seeding,
                wall_s=wall, load_start=loads[0], load_end=loads[1], error="")
     res["cpu_s"] = cpu_seconds(os.path.join(d, "log.slurryDemFoam"))
@@ -320,26 +313,27 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
         solver_error = (f"slurryDemFoam exit {returncode}"
                         + (f" (signal {-returncode})" if returncode < 0 else "") + ": "
                         + fatal_message(os.path.join(d, "log.slurryDemFoam")))
-    if len(rows) == 0:
+    if not stats or len(stats["time"]) == 0:
         raise CaseError(solver_error or "no channelStats rows")
-    t = rows[:, 0]
+    t = stats["time"]
     t_end = float(t[-1])
     t_from = max(t_end - AVG_TIME, 0.0)
     sel = t > t_from - 1e-9
-    w = rows[sel]
-    sand, fluid = w[:, 1], w[:, 2]
+    w = {name: column[sel] for name, column in stats.items()}
+    sand, fluid = w["sand"], w["fluid"]
     n = max(len(sand) // 3, 1)
     drift = (sand[-n:].mean() - sand[:n].mean()) / abs(sand.mean()) if abs(sand.mean()) > 0 else math.nan
-    N = w[:, 4]
+    N = w["N"]
     res.update(
         sim_time_s=t_end, avg_from_s=t_from, sand_velocity=float(sand.mean()),
         fluid_velocity=float(fluid.mean()),
         ratio=float(sand.mean() / fluid.mean()) if fluid.mean() != 0 else math.nan,
         sand_std=float(sand.std()), fluid_std=float(fluid.std()), drift_sand=float(drift),
-        cv_measured=float(w[:, 5].mean()), area_fraction=float(w[:, 6].mean()),
+        cv_measured=float(w["cv"].mean()),
+        area_fraction=float(w["area"].mean()) if "area" in w else math.nan,
         n_particles=int(N[-1]),
-        coordination_pp=float((2 * w[:, 9] / np.maximum(N, 1)).mean()),
-        coordination_pw=float((w[:, 10] / np.maximum(N, 1)).mean()),
+        coordination_pp=float((2 * w["pp"] / np.maximum(N, 1)).mean()),
+        coordination_pw=float((w["pw"] / np.maximum(N, 1)).mean()),
         time_to_clog_s=t_clog if t_clog is not None else math.nan,
         steady_time_s=t_steady if t_steady is not None else math.nan)
     T, E = fluctuations(d, t_from, s["W"])
@@ -347,7 +341,7 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
     # outcome: clogged (channelStats' clog, or the sand at rest against a
     # moving fluid from the start, when the clog detector has no reference)
     if t_clog is None and Runner.jammed(base):
-        res["time_to_clog_s"] = float(t[np.argmax(rows[:, 1] < JAM_RATIO * np.maximum(rows[:, 2], 1e-30))])
+        res["time_to_clog_s"] = float(t[np.argmax(stats["sand"] < JAM_RATIO * np.maximum(stats["fluid"], 1e-30))])
         res["jammed"] = True
     res.update(classify(res))
     res["status"] = "ok" if solver_ok else "failed"
@@ -526,11 +520,12 @@ class Runner:
     @staticmethod
     def jammed(base):
         """sand/fluid below JAM_RATIO over the last JAM_TIME s (after 0.2 s)"""
-        _, rows = read_stats(os.path.dirname(os.path.dirname(os.path.dirname(base))))
-        if len(rows) < 3 or rows[-1, 0] < 0.2 + JAM_TIME:
+        _, stats = read_stats(os.path.dirname(os.path.dirname(os.path.dirname(base))))
+        if not stats or len(stats["time"]) < 3 or stats["time"][-1] < 0.2 + JAM_TIME:
             return False
-        recent = rows[rows[:, 0] >= rows[-1, 0] - JAM_TIME]
-        return bool(np.all(np.abs(recent[:, 1]) < JAM_RATIO * np.maximum(np.abs(recent[:, 2]), 1e-30)))
+        recent = stats["time"] >= stats["time"][-1] - JAM_TIME
+        return bool(np.all(np.abs(stats["sand"][recent])
+                           < JAM_RATIO * np.maximum(np.abs(stats["fluid"][recent]), 1e-30)))
 
     @staticmethod
     def last_time(path):
