@@ -214,20 +214,22 @@ def read_particles(path):
     (N,) float, historyIsWall bool), every other entry as a number (or
     text). Checks that id, position, velocity and radius hold nParticles
     items each."""
-    out = {}
+    out, unread = {}, {}
     for key, value in dictionary_entries(_text(path)):
         if key == "FoamFile":
             continue
         try:
             out[key] = parse_list(value, _PARTICLE_KINDS.get(key))
-        except ValueError:
+        except ValueError as e:
             out[key] = _number(value)
+            unread[key] = e
     n = out.get("nParticles")
     for key in ("id", "position", "velocity", "radius"):
         if key not in out or not isinstance(out[key], np.ndarray):
-            raise ValueError("%s: no list entry %s" % (path, key))
+            raise ValueError("%s: %s" % (_name(path), "entry %s: %s" % (key, unread[key])
+                                         if key in unread else "no list entry " + key))
         if isinstance(n, int) and len(out[key]) != n:
-            raise ValueError("%s: %s has %d items, nParticles %d" % (path, key, len(out[key]), n))
+            raise ValueError("%s: %s has %d items, nParticles %d" % (_name(path), key, len(out[key]), n))
     return out
 
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Helpers of tests/benchmarks/dpmfoam/run (standard library only).
+"""Helpers of tests/benchmarks/dpmfoam/run (standard library; slurryFoam's
+particles file through etc/python/slurryfoam.py).
 
   dpmfoam.py contact [key=value ...]   constant/contactParameters for DPMFoam
   dpmfoam.py positions PARTICLES OUT   slurryFoam <time>/particles -> positions
@@ -10,8 +11,12 @@
   dpmfoam.py loop LOG                  time-loop CPU and wall s per simulated s
 """
 import math
+import os
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 
 NUM = r"[-+0-9.eE]+"
 VEC = re.compile(r"\(\s*(" + NUM + r")\s+(" + NUM + r")\s+(" + NUM + r")\s*\)")
@@ -130,9 +135,7 @@ def fluidMeans(U, eps):
 
 
 def slurry(case, time):
-    text = open("%s/%s/particles" % (case, time)).read()
-    vel = text.split("\nvelocity", 1)[1].split("\nangularVelocity", 1)[0]
-    v = vectorsIn(vel)
+    v = [tuple(x) for x in slurryfoam.read_particles("%s/%s/particles" % (case, time))["velocity"].tolist()]
     sand = sum(x[0] for x in v)/len(v)
     mean, weighted = fluidMeans("%s/%s/U" % (case, time), "%s/%s/porosity" % (case, time))
     print(len(v), sand, mean, weighted, max(math.sqrt(x[0]**2 + x[1]**2 + x[2]**2) for x in v))
@@ -179,9 +182,7 @@ def loop(log):
 
 
 def positions(particles, out):
-    text = open(particles).read()
-    pos = text.split("\nposition", 1)[1].split("\nvelocity", 1)[0]
-    p = vectorsIn(pos)
+    p = [tuple(x) for x in slurryfoam.read_particles(particles)["position"].tolist()]
     with open(out, "w") as f:
         f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class vectorField;\n"
                 "    object kinematicCloudPositions;\n}\n")

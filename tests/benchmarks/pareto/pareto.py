@@ -12,7 +12,6 @@ on both velocities, and whether that difference is resolved by the
 seed-to-seed spread.
 """
 import csv
-import glob
 import os
 import sys
 from collections import defaultdict
@@ -20,6 +19,9 @@ from collections import defaultdict
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 
 raw, out = sys.argv[1], sys.argv[2]
 work = sys.argv[3] if len(sys.argv) > 3 else os.path.dirname(os.path.abspath(raw))
@@ -35,16 +37,15 @@ def drift(r):
     if not os.path.isdir(case):
         case = os.path.join(work, f"seed{r['seed']}", "default-tutorial")
     # the sweep's own file (extend writes channelStats_<time>.dat beside it)
-    files = sorted(glob.glob(os.path.join(case, "postProcessing/channelStats/*/channelStats.dat")))
-    if not files:
+    path = slurryfoam.dat_path(case)
+    s = slurryfoam.read_dat(path) if path else {}
+    if not s or len(s["time"]) == 0:
         return float("nan")
-    t = [[float(x) for x in line.split()[:2]] for line in open(files[-1]) if not line.startswith("#")]
-    if not t:
-        return float("nan")
-    t = [v for v in t if v[0] >= t[-1][0] - float(avgTime) + 1e-9]
-    k = max(1, len(t)//3)
-    a = sum(v[1] for v in t[:k])/k
-    b = sum(v[1] for v in t[-k:])/k
+    t = s["time"]
+    sand = [float(v) for v in s["sand"][t >= t[-1] - float(avgTime) + 1e-9]]
+    k = max(1, len(sand)//3)
+    a = sum(sand[:k])/k
+    b = sum(sand[-k:])/k
     return b/a - 1
 
 

@@ -6,41 +6,35 @@
 #   compare.py serialCase parallelCase time [--field porosity]
 #              [--position-tol m] [--field-tol x]
 import argparse
-import re
+import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 
-def entry(path, key):
-    """The list entry 'key' of an OpenFOAM dictionary file (ASCII), in any
-    of its forms: N(...), List<T> N (...), N{uniform value}: a list of
-    tuples."""
-    text = open(path).read()
-    m = re.search(r"^%s\s+(?:List<\w+>\s*)?(\d+)\s*([({])(.*?)[)}]\s*;\s*$" % re.escape(key),
-                  text, re.S | re.M)
-    if not m:
-        raise SystemExit("%s: no list entry %s" % (path, key))
-    n, bracket, body = int(m.group(1)), m.group(2), m.group(3)
-    items = re.findall(r"\(([^()]*)\)", body) if "(" in body else body.split()
-    values = [tuple(float(x) for x in t.split()) for t in items]
-    return values*n if bracket == "{" else values
+
+def read_particles(path):
+    try:
+        return slurryfoam.read_particles(path)
+    except (OSError, ValueError) as e:
+        raise SystemExit("%s: %s" % (path, e))
 
 
 def particles(path):
-    ids = [int(v[0]) for v in entry(path, "id")]
-    pos = entry(path, "position")
-    vel = entry(path, "velocity")
-    if len(ids) != len(pos) or len(ids) != len(vel):
-        raise SystemExit("%s: lists of different lengths" % path)
-    return {i: (p, v) for i, p, v in zip(ids, pos, vel)}
+    """{id: (position, velocity)} of a particles file"""
+    p = read_particles(path)
+    return {int(i): (tuple(x), tuple(v)) for i, x, v in zip(p["id"], p["position"], p["velocity"])}
 
 
 def field(path):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", text, re.S)
-    if m:
-        return [float(x) for x in m.group(2).split()]
-    m = re.search(r"internalField\s+uniform\s+(\S+);", text)
-    return None if not m else [float(m.group(1))]
+    """internalField of a volScalarField file as a list (one value if uniform)"""
+    value = slurryfoam.read_entry(path, "internalField", None)
+    if value is None:
+        return None
+    kind, _, rest = value.partition(" ")
+    if kind == "uniform":
+        return [float(rest)]
+    return [float(x) for x in slurryfoam.parse_list(rest)]
 
 
 def main():
@@ -69,10 +63,8 @@ def main():
         print("FAILED: position tolerance %g m" % a.position_tol)
         ok = False
     if a.straddle is not None:
-        r = [float(v[0]) for v in entry("%s/%s/particles" % (a.serial, a.time), "radius")]
-        r = r*len(s) if len(r) == 1 else r
-        ids = [int(v[0]) for v in entry("%s/%s/particles" % (a.serial, a.time), "id")]
-        n = sum(1 for i, ri in zip(ids, r) if abs(s[i][0][0] - a.straddle) < ri)
+        serial = read_particles("%s/%s/particles" % (a.serial, a.time))
+        n = sum(1 for i, ri in zip(serial["id"], serial["radius"]) if abs(s[int(i)][0][0] - a.straddle) < ri)
         print("t = %s: %d particles straddle the processor boundary x = %g" % (a.time, n, a.straddle))
     for name in a.field:
         fs = field("%s/%s/%s" % (a.serial, a.time, name))

@@ -8,8 +8,12 @@ overlap, centres inside the mesh on the mid-plane, diameters within range.
 Prints the figures; exit code 0 when every check holds."""
 import argparse
 import math
+import os
 import re
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 
 p = argparse.ArgumentParser()
 p.add_argument("file")
@@ -36,43 +40,29 @@ def check(ok, what):
         failures.append(what)
 
 
-def scalar_entry(key):
-    m = re.search(r"^%s\s+(\S+);" % key, text, re.M)
-    check(m is not None, "entry %s missing" % key)
-    return int(m.group(1)) if m else -1
-
-
-def list_entry(key, kind):
-    m = re.search(r"^%s\s+List<%s>\s+(\d+)\s*\((.*?)\n\)\s*;" % (key, kind),
-                  text, re.M | re.S)
-    check(m is not None, "entry %s List<%s> N (...) missing" % (key, kind))
-    if not m:
-        return []
-    body = m.group(2)
-    if kind == "vector":
-        items = [tuple(map(float, v.split()))
-                 for v in re.findall(r"\(([^()]*)\)", body)]
-    else:
-        items = [float(v) for v in body.split()]
-    check(len(items) == int(m.group(1)),
-          "%s: %d items, header says %s" % (key, len(items), m.group(1)))
-    return items
-
-
 check(re.search(r"class\s+dictionary;", text) is not None, "class dictionary")
 check(re.search(r"object\s+particles;", text) is not None, "object particles")
-n = scalar_entry("nParticles")
-check(scalar_entry("nextId") == n, "nextId != nParticles")
-ids = list_entry("id", "label")
-pos = list_entry("position", "vector")
-vel = list_entry("velocity", "vector")
-omega = list_entry("angularVelocity", "vector")
-rad = list_entry("radius", "scalar")
-for name, lst in (("id", ids), ("position", pos), ("velocity", vel),
-                  ("angularVelocity", omega), ("radius", rad)):
-    check(len(lst) == n, "%s has %d items, nParticles %d" % (name, len(lst), n))
-check([int(i) for i in ids] == list(range(n)), "ids are not 0..N-1")
-check(all(o == (0.0, 0.0, 0.0) for o in omega), "angularVelocity not zero")
+# The contract: every list written out in full, `key List<T> N (` and one
+# item a line, never OpenFOAM's short N(...) or uniform N{...} forms
+for key, kind in (("id", "label"), ("position", "vector"), ("velocity", "vector"),
+                  ("angularVelocity", "vector"), ("radius", "scalar")):
+    check(re.search(r"^%s\s+List<%s>\s+\d+\s*\n\(\n" % (key, kind), text, re.M) is not None,
+          "entry %s List<%s> N (...) missing or not written out" % (key, kind))
+try:
+    particles = slurryfoam.read_particles(a.file)
+except ValueError as e:
+    sys.exit("FAILED: %s" % e)
+n = particles.get("nParticles")
+check(isinstance(n, int), "entry nParticles missing")
+n = n if isinstance(n, int) else -1
+check(particles.get("nextId") == n, "nextId != nParticles")
+ids = particles["id"].tolist()
+pos = [tuple(x) for x in particles["position"].tolist()]
+omega = particles.get("angularVelocity")
+check(omega is not None and len(omega) == n, "angularVelocity missing or not of nParticles items")
+rad = particles["radius"].tolist()
+check(ids == list(range(n)), "ids are not 0..N-1")
+check(omega is not None and not omega.any(), "angularVelocity not zero")
 
 # Concentration, slab convention, and the 2D area fraction
 V = (x1 - x0) * a.W * a.depth

@@ -19,35 +19,28 @@ import sys
 
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "etc", "python"))
+import slurryfoam  # noqa: E402
 
 
 def read_dat(path):
-    """Columns of an OpenFOAM-style .dat (last '#' line names them)."""
-    names, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                words = line[1:].split()
-                if words and words[0] == "time":
-                    names = words
-                continue
-            if line.strip():
-                rows.append([float(w) for w in line.split()])
-    if names is None:
-        sys.exit("%s: no '# time ...' header line" % path)
-    return names, rows
+    """Column names and rows of an OpenFOAM-style .dat"""
+    try:
+        s = slurryfoam.read_dat(path)
+    except ValueError as e:
+        sys.exit(str(e))
+    names = list(s)
+    return names, [[float(s[n][k]) for n in names] for k in range(len(s["time"]))]
 
 
 def first_data_line(path):
     """First data row of a steadyState.dat / clog.dat, or None."""
     if not os.path.exists(path):
         return None
-    with open(path) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                return [float(w) for w in line.split()]
-    return None
+    names, rows = read_dat(path)
+    return rows[0] if rows else None
 
 
 def main():
