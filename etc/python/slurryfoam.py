@@ -211,9 +211,10 @@ _PARTICLE_KINDS = {"id": "label", "waitingId": "label", "historyParticle": "labe
 def read_particles(path):
     """A particles file as a dict: every list entry as a numpy array (id
     int, position/velocity/angularVelocity/force ... (N, 3) float, radius
-    (N,) float, historyIsWall bool), every other entry as a number (or
-    text). Checks that id, position, velocity and radius hold nParticles
-    items each."""
+    (N,) float, historyIsWall bool), a subdictionary as a dict (statistics:
+    left, recycled, waiting), every other entry as a number (or text).
+    Checks that id, position, velocity and radius hold nParticles items
+    each."""
     out, unread = {}, {}
     for key, value in dictionary_entries(_text(path)):
         if key == "FoamFile":
@@ -221,8 +222,11 @@ def read_particles(path):
         try:
             out[key] = parse_list(value, _PARTICLE_KINDS.get(key))
         except ValueError as e:
-            out[key] = _number(value)
             unread[key] = e
+            out[key] = _number(value)
+            if isinstance(out[key], str) and ";" in out[key]:
+                # a subdictionary (statistics: left, recycled, waiting)
+                out[key] = {k: _number(v) for k, v in dictionary_entries(value)}
     n = out.get("nParticles")
     for key in ("id", "position", "velocity", "radius"):
         if key not in out or not isinstance(out[key], np.ndarray):
