@@ -6,6 +6,17 @@ add_subdirectory(dem)
 # The pure C++ side is formatted by .clang-format (tests/format/run -i fixes)
 add_test(NAME format_cpp_side COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/run)
 set_tests_properties(format_cpp_side PROPERTIES LABELS gate TIMEOUT 120)
+# The repository is self-contained: no reference to documents outside it,
+# every relative Markdown link resolves (and the checker catches both)
+add_test(NAME selfContained_references COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfContained/run)
+add_test(NAME selfContained_checker_catches
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selfContained/run --self-test)
+set_tests_properties(selfContained_references selfContained_checker_catches
+    PROPERTIES LABELS gate TIMEOUT 60)
+# etc/python/slurryfoam.py, the readers the scripts share (particles file,
+# .dat columns, dictionary entries): exact expectations on hand-written files
+add_test(NAME python_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run)
+set_tests_properties(python_readers PROPERTIES LABELS gate TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/dem/CMakeLists.txt)
     add_subdirectory(benchmarks/dem)
 endif()
