@@ -18,12 +18,20 @@ function(slurry_case_test name script)
     set_tests_properties(${name} PROPERTIES LABELS case TIMEOUT 600)
 endfunction()
 
-# Plane Poiseuille flow, 2 mm slot of water (foundation verification)
-slurry_case_test(poiseuille_pressure_n20_dp100  poiseuille/run -n 20 -p 100  -d pressure -t 1)
+# Plane Poiseuille flow, 2 mm slot of water (foundation verification), with
+# the tutorials' coarse-mesh wall law (poiseuilleWall walls): within 1 % of
+# W^2 dp/(12 mu L) on 2, 4, 8, 20 (and 40) cells across, both drives. The
+# wall law makes the discrete solution exact; 1 % is the issue's target.
+foreach(n 2 4 8 20)
+    slurry_case_test(poiseuille_pressure_n${n}_dp100 poiseuille/run -n ${n} -p 100 -d pressure -t 1)
+    slurry_case_test(poiseuille_periodic_n${n}_dp100 poiseuille/run -n ${n} -p 100 -d periodic -t 1)
+endforeach()
 slurry_case_test(poiseuille_pressure_n40_dp1000 poiseuille/run -n 40 -p 1000 -d pressure -t 1)
-slurry_case_test(poiseuille_periodic_n20_dp100  poiseuille/run -n 20 -p 100  -d periodic -t 1)
 slurry_case_test(poiseuille_drives_agree        poiseuille/compareDrives -n 20 -p 1000 -t 1)
-slurry_case_test(poiseuille_reference_mesh_n2   poiseuille/run -n 2  -p 100  -d pressure -t 0)
+# Baseline, the wall law off (noSlip): the two-point wall gradient of the
+# reference's two cells gives 1 + 2/N^2 = 1.5 times the analytic velocity;
+# asserted at +50 % within 1 %
+slurry_case_test(poiseuille_reference_mesh_n2_noSlip poiseuille/run -n 2 -p 100 -d pressure -w noSlip -e 50 -t 1)
 # 40 cells across take 2-5 min on a busy 2-core VM
 set_tests_properties(poiseuille_pressure_n40_dp1000 PROPERTIES TIMEOUT 1200)
 

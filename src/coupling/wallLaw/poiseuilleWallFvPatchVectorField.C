@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "poiseuilleWallFvPatchVectorField.H"
+#include "channelWalls.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * * * Private  * * * * * * * * * * * * * * * * //
+
+void Foam::slurry::poiseuilleWallFvPatchVectorField::setWidth()
+{
+    width_ = channelWalls::width(patch());
+    const scalarField yP(1/patch().deltaCoeffs());
+    forAll(width_, facei)
+    {
+        // The wall cell spans [0, 2 y_P] of the channel [0, W]
+        if (width_[facei] < 2*yP[facei]*(1 - 1e-6))
+        {
+            FatalErrorInFunction
+                << "face " << facei << " of patch " << patch().name() << " at "
+                << patch().Cf()[facei] << ": the channel width there, " << width_[facei]
+                << " m to the opposite wall, is less than the wall cell's size 2 y_P = "
+                << 2*yP[facei] << " m; the sub-grid Poiseuille profile needs the"
+                << " cell inside the channel" << exit(FatalError);
+        }
+    }
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::slurry::poiseuilleWallFvPatchVectorField::factor() const
+{
+    const scalarField yP(1/patch().deltaCoeffs());
+    return 3*width_/(3*width_ - 4*yP);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    fixedValueFvPatchVectorField(p, iF, Zero)
+{
+    setWidth();
+}
+
+
+Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const dictionary&
+)
+:
+    poiseuilleWallFvPatchVectorField(p, iF)
+{}
+
+
+Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
+(
+    const poiseuilleWallFvPatchVectorField&,
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const fvPatchFieldMapper&
+)
+:
+    poiseuilleWallFvPatchVectorField(p, iF)
+{}
+
+
+Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
+(
+    const poiseuilleWallFvPatchVectorField& ptf
+)
+:
+    fixedValueFvPatchVectorField(ptf),
+    width_(ptf.width_)
+{}
+
+
+Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
+(
+    const poiseuilleWallFvPatchVectorField& ptf,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    fixedValueFvPatchVectorField(ptf, iF),
+    width_(ptf.width_)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::vectorField>
+Foam::slurry::poiseuilleWallFvPatchVectorField::snGrad() const
+{
+    return factor()*patch().deltaCoeffs()*(*this - patchInternalField());
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::slurry::poiseuilleWallFvPatchVectorField::gradientInternalCoeffs() const
+{
+    return -pTraits<vector>::one*factor()*patch().deltaCoeffs();
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::slurry::poiseuilleWallFvPatchVectorField::gradientBoundaryCoeffs() const
+{
+    return factor()*patch().deltaCoeffs()*(*this);
+}
+
+
+void Foam::slurry::poiseuilleWallFvPatchVectorField::write(Ostream& os) const
+{
+    fvPatchVectorField::write(os);
+    writeEntry("value", os);
+}
+
+
+namespace Foam
+{
+namespace slurry
+{
+    makePatchTypeField(fvPatchVectorField, poiseuilleWallFvPatchVectorField);
+}
+}
+
+// ************************************************************************* //
