@@ -35,6 +35,15 @@ slurry_case_test(poiseuille_reference_mesh_n2_noSlip poiseuille/run -n 2 -p 100 
 # 40 cells across take 2-5 min on a busy 2-core VM
 set_tests_properties(poiseuille_pressure_n40_dp1000 PROPERTIES TIMEOUT 1200)
 
+# The channel and grain Reynolds numbers printed at every write and the
+# laminar-range warning: clear water (2 W U/nu within 1 % of the analytic,
+# no warning) and the 4 mm tutorial at 5000 Pa (warned exactly once, after
+# a channel Reynolds number above 2300)
+slurry_case_test(reynolds_water_n2             reynolds/run -c water)
+slurry_case_test(reynolds_channel4mm_dp5000    reynolds/run -c slurry)
+# the water case runs in poiseuille_pressure_n2_dp100's folder
+set_tests_properties(reynolds_water_n2 poiseuille_pressure_n2_dp100 PROPERTIES RESOURCE_LOCK poiseuille_n2)
+
 # Coupling: one grain settling in quiescent water (Schiller-Naumann), with
 # momentum exchange and solid volume checked every step
 slurry_case_test(settling_single_particle       settling/run -n 3 -t 3)

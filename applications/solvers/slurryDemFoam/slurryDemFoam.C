@@ -25,6 +25,7 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "demCloud.H"
+#include "wallFvPatch.H"
 
 #include <malloc.h>
 
@@ -55,6 +56,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "createFvOptions.H"
     #include "initContinuityErrs.H"
+    #include "createReynolds.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -92,6 +94,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (runTime.writeTime())
+        {
+            #include "reynoldsNumbers.H"
+        }
         // The particles last, under a temporary name renamed when complete:
         // a time directory with a particles file is complete (restart)
         if (particles && runTime.writeTime())

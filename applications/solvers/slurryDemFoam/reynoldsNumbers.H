@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    At every write: the channel Reynolds number D_h U/nu (D_h = 4 V/A_wall,
+    2 W for a plane channel; U the mean interstitial fluid velocity
+    sum(eps U V)/sum(eps V)) and the largest grain Reynolds number
+    eps |U_cell - v| d/nu, as the drag closures define it; a warning, once,
+    when the channel's exceeds the laminar range under the laminar model.
+
+\*---------------------------------------------------------------------------*/
+
+if (hydraulicDiameter > 0)
+{
+    const scalarField& V = mesh.V();
+    const scalarField& eps = porosity.primitiveField();
+    const scalar fluidVolume = gSum(eps*V);
+    const vector Umean = gSum(eps*V*U.primitiveField())/fluidVolume;
+    const scalar nuMean = gSum(eps*V*nu.primitiveField())/fluidVolume;
+    const scalar channelRe = hydraulicDiameter*mag(Umean)/nuMean;
+
+    scalar grainRe = 0;
+    if (particles)
+    {
+        const pointField x(particles->positions());
+        const vectorField v(particles->velocities());
+        const scalarField r(particles->radii());
+        forAll(x, i)
+        {
+            const label c = mesh.findCell(x[i]);
+            if (c < 0) continue;
+            grainRe = max(grainRe, eps[c]*mag(U[c] - v[i])*2*r[i]/nu[c]);
+        }
+        reduce(grainRe, maxOp<scalar>());
+    }
+
+    Info<< "Reynolds numbers: channel D_h U/nu = " << channelRe
+        << " (D_h = 4 V/A_wall = " << hydraulicDiameter << " m, 2 W for a plane"
+        << " channel; mean fluid velocity " << mag(Umean) << " m/s)";
+    if (particles)
+    {
+        Info<< ", largest grain eps |U - v| d/nu = " << grainRe;
+    }
+    Info<< endl;
+
+    if (channelRe > laminarReynoldsLimit && !laminarRangeWarned)
+    {
+        laminarRangeWarned = true;
+        WarningInFunction
+            << "the channel Reynolds number D_h U/nu = " << channelRe
+            << " (D_h " << hydraulicDiameter << " m, mean fluid velocity "
+            << mag(Umean) << " m/s, nu " << nuMean << " m2/s) at time "
+            << runTime.timeName() << " is above the laminar range of channel"
+            << " flow (" << laminarReynoldsLimit << "), and the carrier is"
+            << " laminar (slurryDemFoam has no turbulence model): the wall"
+            << " shear and the fluid velocities are the laminar ones, an"
+            << " underestimate of the friction of a turbulent channel."
+            << " (Reported once.)" << endl;
+    }
+}
