@@ -41,6 +41,10 @@ set_tests_properties(poiseuille_pressure_n40_dp1000 PROPERTIES TIMEOUT 1200)
 # a channel Reynolds number above 2300)
 slurry_case_test(reynolds_water_n2             reynolds/run -c water)
 slurry_case_test(reynolds_channel4mm_dp5000    reynolds/run -c slurry)
+# The grains' side of the wall law (wallProfile true): two tracer grains in
+# the wall cells of the two-cell slot move at the parabola's local velocity
+# (1.5 U at the centreline, 1.125 U at W/4) within 1 %; exchange every step
+slurry_case_test(wallProfile_tracers_n2        wallProfile/run -w true)
 # the water case runs in poiseuille_pressure_n2_dp100's folder
 set_tests_properties(reynolds_water_n2 poiseuille_pressure_n2_dp100 PROPERTIES RESOURCE_LOCK poiseuille_n2)
 

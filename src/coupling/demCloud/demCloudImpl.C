@@ -8,6 +8,7 @@
 #include "fvc.H"
 #include "interpolation.H"
 #include "interpolationCellPoint.H"
+#include "channelWalls.H"
 #include "polyMeshTetDecomposition.H"
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
@@ -245,6 +246,25 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
     const interpolation<vector>& UInterp, const point& x, label c
 )
 {
+    // wallProfile in a wall cell: the cell mean shaped by the laminar
+    // profile across the channel, from the nearest wall plane (the
+    // profile's mean over the cell is 1: the cell's fluid is unchanged)
+    if (wallProfile_ && !wallFaces_[c].empty())
+    {
+        const wallFaceOfCell* nearest = nullptr;
+        scalar sNearest = GREAT;
+        for (const wallFaceOfCell& w : wallFaces_[c])
+        {
+            const scalar s = (x - w.centre) & w.normal;
+            if (s < sNearest)
+            {
+                sNearest = s;
+                nearest = &w;
+            }
+        }
+        return fields_.U[c]
+           *channelWalls::profileRatio(sNearest, nearest->a, nearest->b, nearest->width);
+    }
     // cellPoint as OpenFOAM's cellPointWeight does it (the first of the
     // cell's tetrahedra that holds the point, the same tolerance, the same
     // sums: bitwise the same value), with the cell's tetrahedra decomposed
@@ -269,6 +289,34 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
         }
     }
     return UInterp.interpolate(x, c);  // outside all: OpenFOAM's nearest tet
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::findWallFaces()
+{
+    wallFaces_.setSize(mesh_.nCells());
+    const pointField& pts = mesh_.points();
+    for (const fvPatch& patch : mesh_.boundary())
+    {
+        if (!isA<wallPolyPatch>(patch.patch())) continue;
+        const scalarField W(channelWalls::width(patch));
+        const vectorField n(-patch.nf());
+        const labelUList& cells = patch.faceCells();
+        forAll(cells, i)
+        {
+            wallFaceOfCell w{patch.Cf()[i], n[i], W[i], GREAT, -GREAT};
+            for (const label p : mesh_.cellPoints()[cells[i]])
+            {
+                const scalar s = (pts[p] - w.centre) & w.normal;
+                w.a = min(w.a, s);
+                w.b = max(w.b, s);
+            }
+            w.a = max(w.a, scalar(0));
+            w.b = min(w.b, w.width);
+            wallFaces_[cells[i]].append(w);
+        }
+    }
 }
 
 
@@ -528,6 +576,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     nSubsteps_(100),
     porosityMin_(0.2),
     interpolationScheme_("cellPoint"),
+    wallProfile_(false),
     recycle_(false),
     inletPatch_(-1),
     density_(0),
@@ -560,10 +609,13 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     const dictionary& cd = couplingDict_;
     checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
         "interpolation", "recycleOutflow", "inletPatch", "frozenParticles", "dividedCoeffs",
-        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling"});
+        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling",
+        "wallProfile"});
     nSubsteps_ = label(readScalar(cd, "nSubsteps", 100, 1, 1e7, false, false, "DEM substeps per fluid step"));
     porosityMin_ = readScalar(cd, "porosityMin", 0.2, 0, 1, true, true, "eps_min, the porosity clip");
     interpolationScheme_ = readChoice(cd, "interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
+    wallProfile_ = cd.getOrDefault<bool>("wallProfile", false);
+    if (wallProfile_) findWallFaces();
     recycle_ = cd.getOrDefault<bool>("recycleOutflow", false);
     frozen_ = cd.getOrDefault<bool>("frozenParticles", false);
     explicitDrag_ = readChoice(cd, "dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";

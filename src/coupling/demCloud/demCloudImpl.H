@@ -62,6 +62,20 @@ class demCloudImpl
     label nSubsteps_;
     scalar porosityMin_;
     word interpolationScheme_;
+    //- Fluid velocity in wall cells from the sub-grid plane-Poiseuille
+    //  profile (wallProfile in couplingProperties; the grains' side of the
+    //  poiseuilleWall condition): U_cell phi(s)/mean(phi) over the cell
+    bool wallProfile_;
+    //- A wall face of a wall cell: centre, inward unit normal, channel
+    //  width there and the cell's extent [a, b] from the wall along it
+    struct wallFaceOfCell
+    {
+        point centre;
+        vector normal;
+        scalar width, a, b;
+    };
+    //- Wall faces of each cell (empty: not a wall cell; wallProfile only)
+    List<List<wallFaceOfCell>> wallFaces_;
     bool recycle_;
     label inletPatch_;
     scalar density_;
@@ -187,6 +201,8 @@ class demCloudImpl
         void setFluidForces();
         //- Fluid velocity at x in cell c
         vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
+        //- wallProfile: the wall faces of the wall cells (collective)
+        void findWallFaces();
         //- Explicit drag: stop when a particle's slip reversed and grew
         //  over consecutive fluid steps beyond the linear stability limit
         void checkExplicitDrag
