@@ -11,6 +11,20 @@
 Foam::tmp<Foam::scalarField> Foam::slurry::channelWalls::width(const fvPatch& patch)
 {
     const polyBoundaryMesh& bm = patch.boundaryMesh().mesh().boundaryMesh();
+    if (!isA<wallPolyPatch>(patch.patch()))
+    {
+        label nWallPatches = 0;
+        for (const polyPatch& pp : bm) if (isA<wallPolyPatch>(pp)) ++nWallPatches;
+        FatalErrorInFunction
+            << "patch " << patch.name() << " is of type " << patch.patch().type()
+            << ", not wall, and the mesh has "
+            << (nWallPatches ? "other wall patches" : "no wall patch") << ": the"
+            << " coarse-mesh wall law (poiseuilleWall, wallProfile) measures the"
+            << " channel width between its walls." << nl
+            << "    Give the channel's walls type wall (constant/polyMesh/boundary,"
+            << " from system/blockMeshDict); a periodic direction is cyclic"
+            << exit(FatalError);
+    }
 
     // Centres and outward unit normals of every wall face of every processor
     DynamicList<point> c;
