@@ -21,8 +21,13 @@ Description
          run naming the particle and the settings;
       2. advances the DEM by nSubsteps;
       3. locates the particles; those that left through an open patch are
-         removed and counted, or re-injected at the inlet (recycleOutflow);
-         a particle crossing anything else stops the run;
+         removed and counted, and the particle boundary model
+         (particleBoundaryModel remove | recycle | feed in
+         couplingProperties, particleBoundaryModel.H) re-injects them at
+         the inlet or feeds new grains there; a particle crossing anything
+         else stops the run; the particles present are checked against
+         those of the start plus those in less those out (logged as
+         "DEM counts");
       4. maps the solid volume to the porosity field and the time-averaged
          drag to the fluid source, implicit part particleDragCoeff and
          explicit part particleForceExplicit.
@@ -115,7 +120,8 @@ public:
         virtual labelList contactsPerParticle() const = 0;
         //- Particle-particle and particle-wall contacts now
         virtual labelPair contactCounts() const = 0;
-        //- Particles that left through open patches, and re-injected
+        //- Particles that left through open patches, and brought in by
+        //  the particle boundary model (re-injected or fed)
         virtual label nLeft() const = 0;
         virtual label nRecycled() const = 0;
 };

@@ -165,7 +165,7 @@ void Foam::slurry::demCloudImpl<Dim>::localParticles(gathered& g) const
     g.forcesValid = state.forcesValid;
     g.demTime = state.time;
     g.left = nLeft_;
-    g.recycled = nRecycled_;
+    g.recycled = boundary_->nInjected();
 }
 
 
@@ -183,22 +183,9 @@ bool Foam::slurry::demCloudImpl<Dim>::writeParticles(Ostream& os, const gathered
 
     os.beginBlock("statistics");
     os.writeEntry("left", g.left);
-    os.writeEntry("recycled", g.recycled);
-    os.writeEntry("waiting", waiting_.size());
+    boundary_->writeStatistics(os, g.recycled);
     os.endBlock();
-
-    labelList wId(waiting_.size());
-    vectorField wX(waiting_.size()), wV(waiting_.size());
-    scalarField wR(waiting_.size());
-    forAll(waiting_, i)
-    {
-        wId[i] = waiting_[i].id; wX[i] = waiting_[i].position;
-        wV[i] = waiting_[i].velocity; wR[i] = waiting_[i].radius;
-    }
-    os.writeEntry("waitingId", wId);
-    os.writeEntry("waitingPosition", wX);
-    os.writeEntry("waitingVelocity", wV);
-    os.writeEntry("waitingRadius", wR);
+    boundary_->writeState(os);
 
     os.writeEntry("historyParticle", g.hp);
     os.writeEntry("historyPartner", g.hq);
@@ -245,7 +232,7 @@ bool Foam::slurry::demCloudImpl<Dim>::writeObject
     {
         gatherParticles(g, true);
         g.left = returnReduce(nLeft_, sumOp<label>());
-        g.recycled = returnReduce(nRecycled_, sumOp<label>());
+        g.recycled = returnReduce(boundary_->nInjected(), sumOp<label>());
         g.forcesValid = returnReduce(system_->exportState().forcesValid, andOp<bool>());
         g.demTime = system_->time();
         if (!Pstream::master()) return true;

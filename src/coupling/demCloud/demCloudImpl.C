@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "slurryDem/contact/ContactSettings.hpp"
+#include "slurryDem/walls/Wall.hpp"
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * //
 
@@ -385,8 +386,6 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
         }
         if (returnReduce(outside, orOp<bool>())) system_->redistribute();
     }
-    DynamicList<waitingParticle> newlyWaiting;
-    DynamicList<waitingParticle>& waitingHere = exchange_ ? newlyWaiting : waiting_;
     const auto& ids = system_->ids();
     const auto& x = system_->positions();
     const auto& v = system_->velocities();
@@ -427,89 +426,100 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
         }
         leaving.push_back(i);
         ++nLeft_;
-        if (recycle_)
-        {
-            // Same transverse position at the inlet: shift along the outlet normal
-            const polyPatch& inlet = mesh_.boundaryMesh()[inletPatch_];
-            const vector n = pp->faceNormals()[0];
-            const scalar shift = (average(inlet.faceCentres()) - xi) & n;
-            // one radius inside the inlet
-            waitingHere.append({label(ids[i]), xi + (shift + r[i])*n, toFoam(v[i]), r[i]});
-        }
+        boundary_->leaving({label(ids[i]), xi, toFoam(v[i]), r[i], patchi});
         cellOfId_[ids[i]] = -1;
     }
     if (!leaving.empty())
     {
         system_->removeParticles(leaving);
     }
-    if (exchange_ && recycle_) gatherWaiting(newlyWaiting);
+    boundary_->afterLeaving();
 }
 
 
 template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::reinjectWaiting()
+bool Foam::slurry::demCloudImpl<Dim>::overlapsParticle
+(
+    const point& xp, scalar radius, bool withGhosts
+) const
 {
-    if (waiting_.empty()) return;
     const auto& x = system_->positions();
     const auto& r = system_->radii();
-    // Parallel: the list is the same on all processors; the lowest rank
-    // holding a waiting particle's inlet position decides, checking its
-    // own particles and ghosts
-    const label me = Pstream::myProcNo();
-    labelList holder(waiting_.size(), me);
-    if (exchange_)
+    const DemVec xd = toDem(xp);
+    for (std::size_t i = 0; i < (withGhosts ? x.size() : system_->size()); ++i)
     {
-        forAll(waiting_, k)
-        {
-            point xw = waiting_[k].position;
-            if (Dim == 2) xw.z() = zMid_;
-            holder[k] = locate(xw, -1) >= 0 ? me : labelMax;
-        }
-        Pstream::listCombineGather(holder, minEqOp<label>());
-        Pstream::listCombineScatter(holder);
+        if (!((x[i] - xd).norm() >= r[i] + radius)) return true;
     }
-    const bool withGhosts = bool(exchange_);
-    boolList injected(waiting_.size(), false);
-    DynamicList<waitingParticle> still;
-    forAll(waiting_, k)
+    return false;
+}
+
+
+template<int Dim>
+Foam::scalar Foam::slurry::demCloudImpl<Dim>::wallDistance(const point& xp) const
+{
+    const DemVec xd = toDem(xp);
+    scalar d = GREAT;
+    for (const dem::Wall<Dim>& w : system_->config().walls)
     {
-        const waitingParticle& w = waiting_[k];
-        point xw = w.position;
-        if (Dim == 2) xw.z() = zMid_;
-        const DemVec xd = toDem(xw);
-        bool free = holder[k] == me && locate(xw, -1) >= 0;
-        for (std::size_t i = 0; free && i < (withGhosts ? x.size() : system_->size()); ++i)
-        {
-            free = (x[i] - xd).norm() >= r[i] + w.radius;
-        }
-        if (!free)
-        {
-            still.append(w);
-            continue;
-        }
-        injected[k] = true;
-        system_->addParticle(w.id, xd, toDem(w.velocity), w.radius, apparentRadiusRatio_*w.radius, density_);
-        cellOfId_[w.id] = locate(xw, -1);
-        KOfId_[w.id] = 0;  // it took no part in the last advance
-        if (explicitDrag_)
-        {
-            dragOfId_[w.id] = Zero;
-            slipOfId_[w.id] = Zero;
-            flipsOfId_[w.id] = 0;
-        }
-        ++nRecycled_;
+        d = min(d, scalar((dem::closestPoint(w, xd) - xd).norm()));
     }
-    if (exchange_)
+    return d;
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::addParticle
+(
+    label id, const point& xp, const vector& vp, scalar radius
+)
+{
+    system_->addParticle(id, toDem(xp), toDem(vp), radius, apparentRadiusRatio_*radius, density_);
+    cellOfId_[id] = locate(xp, -1);
+    KOfId_[id] = 0;  // it took no part in the last advance
+    if (explicitDrag_)
     {
-        Pstream::listCombineGather(injected, orEqOp<bool>());
-        Pstream::listCombineScatter(injected);
-        still.clear();
-        forAll(waiting_, k)
+        if (dragOfId_.size() < KOfId_.size())
         {
-            if (!injected[k]) still.append(waiting_[k]);
+            dragOfId_.setSize(KOfId_.size(), Zero);
+            slipOfId_.setSize(KOfId_.size(), Zero);
+            flipsOfId_.setSize(KOfId_.size(), 0);
         }
+        dragOfId_[id] = Zero;
+        slipOfId_[id] = Zero;
+        flipsOfId_[id] = 0;
     }
-    waiting_.transfer(still);
+}
+
+
+template<int Dim>
+Foam::label Foam::slurry::demCloudImpl<Dim>::newId()
+{
+    const label id = nextId_++;
+    cellOfId_.setSize(nextId_, -1);
+    KOfId_.setSize(nextId_, 0);
+    uFluidOfId_.setSize(nextId_, Zero);
+    return id;
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkCounts() const
+{
+    const label total = returnReduce(label(system_->size()), sumOp<label>());
+    const label left = returnReduce(nLeft_, sumOp<label>()) - startLeft_;
+    const label in = returnReduce(boundary_->nInjected(), sumOp<label>()) - startInjected_;
+    const label expected = startCount_ + in - left;
+    Info<< "DEM counts: inside " << total << ", in " << in << ", out " << left
+        << " since the start (" << startCount_ << " then): "
+        << (total == expected ? "balanced" : "NOT balanced") << nl;
+    if (total != expected)
+    {
+        FatalErrorInFunction
+            << "at time " << mesh_.time().timeName() << " the mesh holds " << total
+            << " particles, " << expected << " expected (" << startCount_ << " at the start of"
+            << " this run, " << in << " came in, " << left << " left): a particle was lost or"
+            << " doubled" << exit(FatalError);
+    }
 }
 
 
@@ -528,8 +538,6 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     nSubsteps_(100),
     porosityMin_(0.2),
     interpolationScheme_("cellPoint"),
-    recycle_(false),
-    inletPatch_(-1),
     density_(0),
     apparentRadiusRatio_(1),
     collisionTime_(0),
@@ -544,7 +552,9 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     zMid_(0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z())),
     nextId_(0),
     nLeft_(0),
-    nRecycled_(0),
+    startCount_(0),
+    startLeft_(0),
+    startInjected_(0),
     mappedVolume_(0),
     particleVolume_(0),
     clippedVolume_(0),
@@ -558,26 +568,17 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     globalCount_(0)
 {
     const dictionary& cd = couplingDict_;
-    checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
-        "interpolation", "recycleOutflow", "inletPatch", "frozenParticles", "dividedCoeffs",
-        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling"});
+    wordList known({"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
+        "interpolation", "frozenParticles", "dividedCoeffs", "diffusionCoeffs",
+        "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling"});
+    known.append(particleBoundaryModel::keywords());
+    checkKeywords(cd, known);
     nSubsteps_ = label(readScalar(cd, "nSubsteps", 100, 1, 1e7, false, false, "DEM substeps per fluid step"));
     porosityMin_ = readScalar(cd, "porosityMin", 0.2, 0, 1, true, true, "eps_min, the porosity clip");
     interpolationScheme_ = readChoice(cd, "interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
-    recycle_ = cd.getOrDefault<bool>("recycleOutflow", false);
     frozen_ = cd.getOrDefault<bool>("frozenParticles", false);
     explicitDrag_ = readChoice(cd, "dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
-    if (recycle_)
-    {
-        const word inletName(cd.getOrDefault<word>("inletPatch", "inlet"));
-        inletPatch_ = mesh_.boundaryMesh().findPatchID(inletName);
-        if (inletPatch_ < 0)
-        {
-            FatalIOErrorInFunction(cd)
-                << "inletPatch " << inletName << " is not a patch of the mesh; patches: "
-                << mesh_.boundaryMesh().names() << exit(FatalIOError);
-        }
-    }
+    boundary_ = particleBoundaryModel::New(cd, mesh_);
 
     if (Dim == 2 && (mesh_.nSolutionD() != 2 || mesh_.geometricD()[2] != -1))
     {
@@ -616,6 +617,11 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     system_.reset(new dem::System<Dim>(config));
     readParticles();
     globalCount_ = label(system_->size());
+    // (parallel: every processor read the whole file; the master's
+    // counters are the file's)
+    startCount_ = globalCount_;
+    startLeft_ = nLeft_;
+    startInjected_ = returnReduce(boundary_->nInjected(), sumOp<label>());
     if (Pstream::parRun() && !(config.skin > 0))
     {
         // The automatic skin (a quarter of the largest apparent radius),
@@ -719,15 +725,15 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << "DEM state is not finite at time " << mesh_.time().timeName() << ": " << e.what()
             << exit(FatalError);
     }
-    const label left0 = nLeft_, recycled0 = nRecycled_;
+    const label left0 = nLeft_, injected0 = boundary_->nInjected();
     handleParticlesOutsideMesh();
-    reinjectWaiting();
+    boundary_->inject(*this);
     if (Pstream::parRun())
     {
         // Removed or injected particles: the count to check migrations
         // against, and ghosts made again for the porosity map
         const label removed = returnReduce(nLeft_ - left0, sumOp<label>());
-        const label injected = returnReduce(nRecycled_ - recycled0, sumOp<label>());
+        const label injected = returnReduce(boundary_->nInjected() - injected0, sumOp<label>());
         globalCount_ += injected - removed;
         if (removed + injected) system_->redistribute();
         // Every fluid step: the particles on all processors are those of
@@ -742,6 +748,7 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
                 << exit(FatalError);
         }
     }
+    checkCounts();
     updateCouplingFields();
 
     const dem::ContactCounts cc(system_->contactCounts());
@@ -749,8 +756,11 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
         << " particles, contacts " << returnReduce(label(cc.particleParticle), sumOp<label>())
         << " particle-particle " << returnReduce(label(cc.particleWall), sumOp<label>())
         << " particle-wall, left " << returnReduce(nLeft_, sumOp<label>())
-        << " recycled " << returnReduce(nRecycled_, sumOp<label>()) << " waiting " << waiting_.size()
+        << " recycled " << returnReduce(boundary_->nInjected(), sumOp<label>())
+        << " waiting " << boundary_->nWaiting()
         << ", kinetic energy " << returnReduce(system_->kineticEnergy(), sumOp<scalar>()) << " J" << nl;
+    const string feedLine(boundary_->report());
+    if (!feedLine.empty()) Info<< feedLine.c_str() << nl;
     if (explicitDrag_)
     {
         Info<< "DEM: explicit drag, largest deltaT/(2 tau_m) "

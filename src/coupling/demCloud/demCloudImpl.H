@@ -17,6 +17,7 @@ Description
 #include "demCloud.H"
 #include "dragModel.H"
 #include "porosityModel.H"
+#include "particleBoundaryModel.H"
 #include "IOdictionary.H"
 #include "meshSearch.H"
 #include "foamVtkSeriesWriter.H"
@@ -39,19 +40,10 @@ namespace dem = ::slurry::dem;
 template<int Dim>
 class demCloudImpl
 :
-    public demCloud
+    public demCloud,
+    private particleBoundaryModel::cloudAccess
 {
     using DemVec = dem::Vec<Dim>;
-
-    //- A particle that left through the outlet, waiting for a free spot
-    //  at the inlet
-    struct waitingParticle
-    {
-        label id;
-        point position;
-        vector velocity;
-        scalar radius;
-    };
 
     const fvMesh& mesh_;
     fluidFields fields_;
@@ -62,8 +54,6 @@ class demCloudImpl
     label nSubsteps_;
     scalar porosityMin_;
     word interpolationScheme_;
-    bool recycle_;
-    label inletPatch_;
     scalar density_;
     scalar apparentRadiusRatio_;
     //- Linear law: collision time [s] giving the stiffness (0: not used)
@@ -78,6 +68,8 @@ class demCloudImpl
 
     autoPtr<dragModel> drag_;
     autoPtr<porosityModel> porosity_;
+    //- What happens at the open patches (remove, recycle, feed)
+    autoPtr<particleBoundaryModel> boundary_;
     meshSearch search_;
     //- Cells where a point strictly inside every face plane is inside the
     //  cell (convex, planar faces): located without the search
@@ -99,10 +91,13 @@ class demCloudImpl
     DynamicList<vector> uFluidOfId_;
     label nextId_;
 
-    // Counters of particles crossing open boundaries
+    //- Particles that left through open patches (this processor's)
     label nLeft_;
-    label nRecycled_;
-    DynamicList<waitingParticle> waiting_;
+    //- Particles in the whole run at the start, and the totals that had
+    //  left and come in by then: every step checks the count against them
+    label startCount_;
+    label startLeft_;
+    label startInjected_;
 
     //- Solid volume mapped at the last update [m3], and the particles'
     scalar mappedVolume_;
@@ -183,7 +178,9 @@ class demCloudImpl
         label locate(const point& x, label seed) const;
         boolList findConvexCells() const;
         void handleParticlesOutsideMesh();
-        void reinjectWaiting();
+        //- Every step: the particles present are those of the start, plus
+        //  those brought in, less those that left; logged
+        void checkCounts() const;
         void setFluidForces();
         //- Fluid velocity at x in cell c
         vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
@@ -201,10 +198,6 @@ class demCloudImpl
         //- Parallel: the patch a particle left the whole mesh through
         //  (nearest face of a non-processor patch), or -1
         label physicalPatchNear(const point& x) const;
-        //- Parallel: waiting particles of all processors to all of them
-        //  (one replicated list), and the re-injection by the processor
-        //  that holds the inlet position
-        void gatherWaiting(const DynamicList<waitingParticle>& newlyWaiting);
         //- Parallel: the owned particles and ghosts for the porosity map
         void particleCellsWithGhosts
         (
@@ -239,6 +232,18 @@ class demCloudImpl
         //- Log the solid volume and momentum bookkeeping of the last map
         void reportExchange() const;
 
+    // The cloud as the particle boundary model sees it
+
+        scalar zMid() const { return zMid_; }
+        label dimension() const { return Dim; }
+        label locate(const point& x) const { return locate(x, -1); }
+        bool overlapsParticle(const point& x, scalar r, bool withGhosts) const;
+        scalar wallDistance(const point& x) const;
+        void addParticle(label id, const point& x, const vector& v, scalar r);
+        label newId();
+        bool parallel() const { return bool(exchange_); }
+        scalar particleDensity() const { return density_; }
+
 public:
 
     demCloudImpl(const fluidFields& fields);
@@ -253,7 +258,7 @@ public:
     labelList contactsPerParticle() const;
     labelPair contactCounts() const;
     label nLeft() const { return nLeft_; }
-    label nRecycled() const { return nRecycled_; }
+    label nRecycled() const { return boundary_->nInjected(); }
 
     bool writeData(Ostream& os) const;
     bool writeObject

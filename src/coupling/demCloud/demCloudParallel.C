@@ -703,7 +703,6 @@ void Foam::slurry::demCloudImpl<Dim>::distributeAtStart()
     if (!Pstream::master())
     {
         nLeft_ = 0;
-        nRecycled_ = 0;
     }
 
     exchange_.reset(new exchange(*this));
@@ -743,44 +742,6 @@ Foam::label Foam::slurry::demCloudImpl<Dim>::physicalPatchNear(const point& x) c
     // (the particle left through this processor's part of the boundary:
     // it was in one of its cells at the last step)
     return bestPatch;
-}
-
-
-template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::gatherWaiting
-(
-    const DynamicList<waitingParticle>& newlyWaiting
-)
-{
-    // Field by field, in rank order: the same list on every processor
-    List<labelList> ids(Pstream::nProcs());
-    List<pointField> xs(Pstream::nProcs());
-    List<vectorField> vs(Pstream::nProcs());
-    List<scalarField> rs(Pstream::nProcs());
-    const label me = Pstream::myProcNo();
-    ids[me].setSize(newlyWaiting.size());
-    xs[me].setSize(newlyWaiting.size());
-    vs[me].setSize(newlyWaiting.size());
-    rs[me].setSize(newlyWaiting.size());
-    forAll(newlyWaiting, i)
-    {
-        ids[me][i] = newlyWaiting[i].id;
-        xs[me][i] = newlyWaiting[i].position;
-        vs[me][i] = newlyWaiting[i].velocity;
-        rs[me][i] = newlyWaiting[i].radius;
-    }
-    Pstream::gatherList(ids);
-    Pstream::scatterList(ids);
-    Pstream::gatherList(xs);
-    Pstream::scatterList(xs);
-    Pstream::gatherList(vs);
-    Pstream::scatterList(vs);
-    Pstream::gatherList(rs);
-    Pstream::scatterList(rs);
-    forAll(ids, p)
-    {
-        forAll(ids[p], i) waiting_.append({ids[p][i], xs[p][i], vs[p][i], rs[p][i]});
-    }
 }
 
 

@@ -91,7 +91,8 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
 
     const dictionary stats(file.subOrEmptyDict("statistics"));
     nLeft_ = stats.getOrDefault<label>("left", 0);
-    nRecycled_ = stats.getOrDefault<label>("recycled", 0);
+    // (parallel: the master carries the file's counts, see distributeAtStart)
+    boundary_->readState(file, !Pstream::parRun() || Pstream::master());
 
     cellOfId_.setSize(nextId_, -1);
     KOfId_.setSize(nextId_, 0);
@@ -144,16 +145,6 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     {
         FatalIOErrorInFunction(file)
             << nOutside << " of " << n << " particles are outside the mesh" << exit(FatalIOError);
-    }
-
-    // Waiting for re-injection
-    if (file.found("waitingId"))
-    {
-        const labelList wId(file.get<labelList>("waitingId"));
-        const vectorField wX(file.get<vectorField>("waitingPosition"));
-        const vectorField wV(file.get<vectorField>("waitingVelocity"));
-        const scalarField wR(file.get<scalarField>("waitingRadius"));
-        forAll(wId, i) waiting_.append({wId[i], wX[i], wV[i], wR[i]});
     }
 
     // Tangential contact history, for an exact restart

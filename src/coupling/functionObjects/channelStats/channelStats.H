@@ -29,7 +29,8 @@ Description
       volumeFlux, particleFlux  sand through the section [m3/s], [1/s],
                averaged since the previous line
       pp, pw   particle-particle and particle-wall contacts now
-      left, recycled  particles that left / were re-injected (totals)
+      left, recycled  particles that left / were brought in at the inlet
+               (re-injected or fed; totals)
 
     Steady state: consecutive windows of averagingWindow seconds (after
     startupTime) whose mean sand and fluid velocities differ by less than

@@ -15,6 +15,8 @@ Description
     \endverbatim
     The truncated normal is sampled by rejection, so every diameter lies in
     [min, max].
+    In the coupling library: seedParticles and the feed particle boundary
+    model (inletFeed.H) share it.
 
 SourceFiles
     diameterDistribution.C

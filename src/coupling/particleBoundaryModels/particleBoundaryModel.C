@@ -1,0 +1,168 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "particleBoundaryModel.H"
+#include "demSettings.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace slurry
+{
+    defineTypeNameAndDebug(particleBoundaryModel, 0);
+    defineRunTimeSelectionTable(particleBoundaryModel, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::slurry::particleBoundaryModel::particleBoundaryModel
+(
+    const dictionary& coeffs,
+    const fvMesh& mesh
+)
+:
+    mesh_(mesh),
+    coeffs_(coeffs),
+    nInjected_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * //
+
+Foam::wordList Foam::slurry::particleBoundaryModel::keywords()
+{
+    wordList keys({"particleBoundaryModel", "recycleOutflow", "inletPatch"});
+    if (dictionaryConstructorTablePtr_)
+    {
+        for (const word& t : dictionaryConstructorTablePtr_->sortedToc())
+        {
+            keys.append(t + "Coeffs");
+        }
+    }
+    return keys;
+}
+
+
+Foam::autoPtr<Foam::slurry::particleBoundaryModel>
+Foam::slurry::particleBoundaryModel::New
+(
+    const dictionary& couplingDict,
+    const fvMesh& mesh
+)
+{
+    const wordList valid(dictionaryConstructorTablePtr_->sortedToc());
+    word modelType("remove");
+    dictionary coeffs;
+    if (couplingDict.found("recycleOutflow"))
+    {
+        // The old form: recycleOutflow true|false, inletPatch at the top
+        if (couplingDict.found("particleBoundaryModel"))
+        {
+            FatalIOErrorInFunction(couplingDict)
+                << "both recycleOutflow (the old form) and particleBoundaryModel are set in "
+                << couplingDict.name() << "; keep only particleBoundaryModel "
+                << flatOutput(valid) << " (recycleOutflow true is particleBoundaryModel"
+                << " recycle; false is remove)" << exit(FatalIOError);
+        }
+        const bool recycle = couplingDict.get<bool>("recycleOutflow");
+        modelType = recycle ? "recycle" : "remove";
+        coeffs.name() = couplingDict.name();
+        // (inletPatch was read only when recycling)
+        if (recycle && couplingDict.found("inletPatch"))
+        {
+            coeffs.add("inletPatch", couplingDict.get<word>("inletPatch"));
+        }
+        Info<< "particleBoundaryModel: recycleOutflow " << Switch(recycle)
+            << " (the old form) read as particleBoundaryModel " << modelType;
+        if (recycle)
+        {
+            Info<< "; recycleCoeffs { inletPatch "
+                << coeffs.getOrDefault<word>("inletPatch", "inlet") << "; }";
+        }
+        Info<< " in " << couplingDict.name() << nl;
+    }
+    else
+    {
+        modelType = couplingDict.getOrDefault<word>("particleBoundaryModel", "remove");
+        if (couplingDict.found("inletPatch"))
+        {
+            FatalIOErrorInFunction(couplingDict)
+                << "keyword inletPatch at the top level of " << couplingDict.name()
+                << " belongs to the old form (recycleOutflow); with particleBoundaryModel "
+                << modelType << " give it as " << modelType << "Coeffs { inletPatch "
+                << couplingDict.get<word>("inletPatch") << "; }" << exit(FatalIOError);
+        }
+        const word coeffsName(modelType + "Coeffs");
+        if (couplingDict.found(coeffsName))
+        {
+            coeffs = couplingDict.subDict(coeffsName);
+        }
+        else
+        {
+            coeffs.name() = couplingDict.name()/coeffsName;
+        }
+    }
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "unknown particleBoundaryModel " << modelType << " in " << couplingDict.name()
+            << "; valid: " << flatOutput(valid) << exit(FatalIOError);
+    }
+    Info<< "particleBoundaryModel " << modelType << nl;
+    return cstrIter()(coeffs, couplingDict, mesh);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::slurry::particleBoundaryModel::findPatch
+(
+    const dictionary& dict, const word& key, const word& deflt
+) const
+{
+    const word name(dict.getOrDefault<word>(key, deflt));
+    const label patchi = mesh_.boundaryMesh().findPatchID(name);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << name << " is not a patch of the mesh; patches: "
+            << mesh_.boundaryMesh().names() << exit(FatalIOError);
+    }
+    return patchi;
+}
+
+
+void Foam::slurry::particleBoundaryModel::readState
+(
+    const dictionary& particlesFile, bool master
+)
+{
+    const dictionary stats(particlesFile.subOrEmptyDict("statistics"));
+    nInjected_ = master ? stats.getOrDefault<label>("recycled", 0) : 0;
+}
+
+
+void Foam::slurry::particleBoundaryModel::writeStatistics
+(
+    Ostream& os, label injected
+) const
+{
+    os.writeEntry("recycled", injected);
+    os.writeEntry("waiting", nWaiting());
+}
+
+
+void Foam::slurry::particleBoundaryModel::writeState(Ostream& os) const
+{
+    os.writeEntry("waitingId", labelList());
+    os.writeEntry("waitingPosition", vectorField());
+    os.writeEntry("waitingVelocity", vectorField());
+    os.writeEntry("waitingRadius", scalarField());
+}
