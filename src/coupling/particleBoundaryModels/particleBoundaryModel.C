@@ -18,6 +18,18 @@ namespace slurry
 }
 
 
+namespace
+{
+// "(a b c)"
+Foam::string choices(const Foam::wordList& words)
+{
+    Foam::string s("(");
+    forAll(words, i) s += (i ? " " : "") + words[i];
+    return s + ")";
+}
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::slurry::particleBoundaryModel::particleBoundaryModel
@@ -66,7 +78,7 @@ Foam::slurry::particleBoundaryModel::New
             FatalIOErrorInFunction(couplingDict)
                 << "both recycleOutflow (the old form) and particleBoundaryModel are set in "
                 << couplingDict.name() << "; keep only particleBoundaryModel "
-                << flatOutput(valid) << " (recycleOutflow true is particleBoundaryModel"
+                << choices(valid).c_str() << " (recycleOutflow true is particleBoundaryModel"
                 << " recycle; false is remove)" << exit(FatalIOError);
         }
         const bool recycle = couplingDict.get<bool>("recycleOutflow");
@@ -113,7 +125,7 @@ Foam::slurry::particleBoundaryModel::New
     {
         FatalIOErrorInFunction(couplingDict)
             << "unknown particleBoundaryModel " << modelType << " in " << couplingDict.name()
-            << "; valid: " << flatOutput(valid) << exit(FatalIOError);
+            << "; valid: " << choices(valid).c_str() << exit(FatalIOError);
     }
     Info<< "particleBoundaryModel " << modelType << nl;
     return cstrIter()(coeffs, couplingDict, mesh);
