@@ -126,7 +126,9 @@ slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
 # and rows (sand slower than the fluid), report lines, plots/channelStats.png, VTK indexes
 slurry_case_test(tutorial_channel2mm_short tutorials/run -c channel2mm)
 slurry_case_test(tutorial_channel4mm_short tutorials/run -c channel4mm)
-set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short PROPERTIES LABELS "case;tutorial")
+slurry_case_test(tutorial_channel2mmFeed_short tutorials/run -c channel2mmFeed)
+set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short tutorial_channel2mmFeed_short
+    PROPERTIES LABELS "case;tutorial")
 
 # Where methods fail (issue 9): each provocation finishes finite or stops
 # with a clear message; never runs on with NaN
