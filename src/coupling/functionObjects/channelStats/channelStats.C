@@ -10,6 +10,7 @@
 #include "mathematicalConstants.H"
 #include "ListListOps.H"
 #include "OStringStream.H"
+#include "functionObjectKeywords.H"
 
 namespace Foam
 {
@@ -36,12 +37,7 @@ Foam::List<T> gatherOnMaster(const Foam::List<T>& local)
 }
 
 // Keywords of every function object (functionObject, timeControl, writeFile)
-const Foam::wordList commonKeywords
-({
-    "type", "libs", "enabled", "log", "region", "executeControl",
-    "executeInterval", "writeControl", "writeInterval", "timeStart",
-    "timeEnd", "writePrecision", "writeToFile", "useUserTime"
-});
+const Foam::wordList commonKeywords(Foam::slurry::functionObjectKeywords());
 
 const Foam::wordList channelStatsKeywords
 ({
