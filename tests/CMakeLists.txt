@@ -39,11 +39,13 @@ slurry_case_test(throughflow_outflow_recycled   throughflow/run -r true)
 # particleBoundaryModel feed (tests/cases/feed/run documents each): the fed
 # volume is cv x the inflow within 2 %; no grain placed on another or a
 # wall; serial and parallel counts equal at every step; bad settings stop
-# naming the file, keyword and range; the old recycleOutflow still runs
+# naming the file, keyword and range; the old recycleOutflow still runs;
+# a restart continues the feed exactly; channelProfile agrees with the file
 slurry_case_test(feed_volume_cv005            feed/run -m volume)
 slurry_case_test(feed_no_insertion_overlap    feed/run -m overlap)
 slurry_case_test(feed_parallel_counts         feed/run -m parallel)
 slurry_case_test(feed_bad_settings            feed/run -m badInput)
+slurry_case_test(feed_restart_exact          feed/run -m restart)
 
 # seedParticles: cv, overlaps, walls, reproducibility, refusal (tutorials/channel2mm mesh)
 slurry_case_test(seed_channel2mm_cv014           seedParticles/run -c 0.14)
