@@ -53,6 +53,14 @@ Description
     counts the blocked steps): the feed is never faster than the set one.
     It moves with the given velocity or the fluid velocity of its cell.
 
+    Limit: random placement jams (near cv 0.33 in the 2 mm channel, see
+    seedParticlesDict), and the insertion zone holds cv u_f/u_s, the grains
+    being slower than the fluid; a feed much above cv 0.25 is then blocked
+    in part of the steps, which the log shows (blocked steps, the due
+    volume, fed against set volume). Measured on a 20 mm segment of the
+    2 mm channel with cv 0.45 set: cv 0.25 fed over 0.15 s, 1105 of 1250
+    steps blocked. A denser feed needs an ordered or relaxed insertion.
+
     Random numbers are drawn from a generator seeded with seed + the time
     index at every step: a restart continues the same sequence and every
     processor draws the same numbers. Parallel: the inlet faces are
