@@ -14,6 +14,7 @@ option(SLURRYDEM_NATIVE "Compile slurryDem with -march=native" OFF)
 
 add_library(slurryDem STATIC
     src/contact/ContactParameters.cpp
+    src/contact/ContactSchema.cpp
     src/walls/Walls.cpp
     src/neighbours/NeighbourList.cpp
     src/system/TimeStepGuard.cpp

@@ -8,6 +8,7 @@ include(GoogleTest)
 add_executable(demUnitTests
     testMain.cpp
     testContactLaws.cpp
+    testContactSchema.cpp
     testCollisions.cpp
     testFriction.cpp
     testNeighbourSearch.cpp

@@ -25,6 +25,7 @@ template <int Dim>
 Outcome headOn(const ContactSettings& contact, double a, double v, double dt)
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact = contact;
     config.contact.maximumImpactSpeed = 2.0 * v;
     config.timeStepGuard.stepsPerCollision = 50.0;
@@ -63,6 +64,7 @@ TYPED_TEST(DryCollision, linearRestitutionAndContactTimeMatchTheory)
     const double a = 3.0e-4, v = 0.2;
     for (double e : {0.1, 0.5, 0.9}) {
         ContactSettings contact;
+        contact.lubrication = false; // dry
         contact.normalModel = NormalModel::linear;
         contact.tangentialModel = TangentialModel::frictionless;
         contact.restitution = e;
@@ -84,6 +86,7 @@ TYPED_TEST(DryCollision, hertzContactTimeMatchesHertzFormula)
     const double a = 3.0e-4;
     for (double v : {0.05, 0.5}) {
         ContactSettings contact;
+        contact.lubrication = false; // dry
         contact.normalModel = NormalModel::hertz;
         contact.tangentialModel = TangentialModel::frictionless;
         contact.restitution = 1.0; // the formula is for elastic impacts
@@ -104,6 +107,7 @@ TYPED_TEST(DryCollision, undampedCollisionsConserveEnergy)
     constexpr int Dim = TypeParam::value;
     const double a = 3.0e-4, v = 0.3, free = 0.2 * a;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact.normalModel = NormalModel::linear;
     config.contact.tangentialModel = TangentialModel::frictionless;
     config.contact.restitution = 1.0;
@@ -144,6 +148,7 @@ TYPED_TEST(DryCollision, integratorIsSecondOrder)
     const double a = 3.0e-4, k = 1.0e3, squeeze = 0.01 * a, amplitude = 0.002 * a;
     auto positionError = [&](double dt) {
         SystemConfig<Dim> config;
+        config.contact.lubrication = false; // dry unless the test says otherwise
         config.contact.normalModel = NormalModel::linear;
         config.contact.tangentialModel = TangentialModel::frictionless;
         config.contact.restitution = 1.0;

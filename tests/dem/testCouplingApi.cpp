@@ -27,6 +27,7 @@ template <int Dim>
 System<Dim> settlingPile(int count, unsigned seed)
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = -9.81 * unit<Dim>(1);
     config.contact.normalModel = NormalModel::hertz;
     config.contact.frictionCoefficient = 0.5;
@@ -57,6 +58,7 @@ template <int Dim>
 SystemConfig<Dim> periodicAlongX()
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.boxLower = Vec<Dim>::Zero();
     config.boxUpper = Vec<Dim>::Constant(20.0 * a);
     config.periodic[0] = true;
@@ -88,6 +90,7 @@ TYPED_TEST(CouplingApi, timeStepGuardNamesLubricationWhenItIsStiffest)
 {
     constexpr int Dim = TypeParam::value;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact.lubrication = true;
     config.contact.roughnessRatio = 1.0e-7; // absurdly smooth: huge damping
     config.fluidViscosity = 1.0e-3;
@@ -106,6 +109,7 @@ TYPED_TEST(CouplingApi, semiImplicitDragIsStableForStepsMuchLongerThanResponseTi
 {
     constexpr int Dim = TypeParam::value;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = -9.81 * unit<Dim>(1);
     config.buoyancy = true;
     System<Dim> system(config);
@@ -231,6 +235,7 @@ TYPED_TEST(CouplingApi, contactDiagnosticsCountOverlaps)
 {
     constexpr int Dim = TypeParam::value;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.walls.push_back(Wall<Dim>::plane(Vec<Dim>::Zero(), unit<Dim>(1)));
     System<Dim> system(config);
     // A row of three touching spheres, the first also touching the floor.
@@ -306,6 +311,7 @@ TYPED_TEST(CouplingApi, contactHistoryImportIsIndependentOfParticleOrder)
     // for the swapped pair, not copied.
     constexpr int Dim = TypeParam::value;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact.normalStiffness = 1.0e3;
     config.contact.frictionCoefficient = 0.8;
     config.sortParticles = false;

@@ -79,6 +79,7 @@ template <int Dim>
 SystemConfig<Dim> frictionalConfig()
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact.normalModel = NormalModel::hertz;
     config.contact.restitution = 0.5;
     config.contact.frictionCoefficient = 0.4;
@@ -145,6 +146,7 @@ TYPED_TEST(DomainExchangeTest, distributedSystemNeedsAnExplicitSkin)
 {
     constexpr int Dim = TypeParam::value;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.skin = 0.0;
     System<Dim> system(config);
     ImageExchange<Dim> exchange;
@@ -305,6 +307,7 @@ SystemConfig<Dim> gasConfig()
 {
     // Soft linear springs (long steps), overlaps < 0.1 a at 1 m/s
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.contact.normalModel = NormalModel::linear;
     config.contact.normalStiffness = 1e3;
     config.contact.restitution = 0.7;

@@ -21,6 +21,7 @@ template <int Dim>
 System<Dim> sphereOnIncline(double theta, bool rotation)
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = g * (std::sin(theta) * unit<Dim>(0) - std::cos(theta) * unit<Dim>(1));
     config.contact.normalModel = NormalModel::linear;
     config.contact.normalStiffness = 1.0e3;

@@ -32,6 +32,7 @@ template <int Dim>
 SystemConfig<Dim> immersedConfig(double viscosity, bool lubrication)
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.fluidViscosity = viscosity;
     config.contact.normalModel = NormalModel::hertz;
     config.contact.youngModulus = 7.0e10;

@@ -161,6 +161,7 @@ TYPED_TEST(NeighbourSearch, stickingContactKeepsHistoryAcrossRebuilds)
     constexpr int Dim = TypeParam::value;
     const double a = 3.0e-4, theta = 0.3, g = 9.81;
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = g * (std::sin(theta) * unit<Dim>(0) - std::cos(theta) * unit<Dim>(1));
     config.contact.normalStiffness = 1.0e3;
     config.contact.restitution = 0.3;

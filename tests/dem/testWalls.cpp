@@ -61,6 +61,7 @@ template <int Dim>
 double restingHeight(const std::vector<Wall<Dim>>& walls, const Vec<Dim>& start)
 {
     SystemConfig<Dim> config;
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = -9.81 * unit<Dim>(1);
     config.contact.restitution = 0.2;
     config.contact.normalStiffness = 1.0e3;

@@ -5,10 +5,12 @@
 #include "DropTestParameters.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace slurry::dropTest {
@@ -81,6 +83,44 @@ Entry onOff(const std::string& name, bool DropTestParameters::*member, const std
     return {name, "on | off", meaning, set, get};
 }
 
+// Contact entries: range, meaning and default from the contact table.
+const dem::ContactParameter& tableEntry(const std::string& name)
+{
+    const dem::ContactParameter* p = dem::findContactParameter(name);
+    if (!p) throw std::logic_error("demDropTest: " + name + " is not in the contact table");
+    return *p;
+}
+
+Entry contactNumber(const std::string& name, double DropTestParameters::*member)
+{
+    const dem::ContactParameter& c = tableEntry(name);
+    Setter set = [=, &c](DropTestParameters& p, const std::string& text) {
+        const double value = toNumber(text);
+        if (!c.contains(value)) throw ParameterError(text + " is outside the range");
+        p.*member = value;
+    };
+    Getter get = [=](const DropTestParameters& p) { return formatNumber(p.*member); };
+    return {name, c.rangeText(), std::string(c.meaning), set, get};
+}
+
+Entry contactChoice(const std::string& name, dem::NormalModel DropTestParameters::*member)
+{
+    const dem::ContactParameter& c = tableEntry(name);
+    Setter set = [=, &c](DropTestParameters& p, const std::string& text) {
+        const int index = c.choiceIndex(text);
+        if (index < 0) throw ParameterError("'" + text + "' is not one of " + c.rangeText());
+        p.*member = dem::NormalModel(index);
+    };
+    Getter get = [=, &c](const DropTestParameters& p) { return c.valueText(int(p.*member)); };
+    return {name, c.rangeText(), std::string(c.meaning), set, get};
+}
+
+Entry contactOnOff(const std::string& name, bool DropTestParameters::*member)
+{
+    Entry entry = onOff(name, member, std::string(tableEntry(name).meaning));
+    return entry;
+}
+
 const std::vector<Entry>& entries()
 {
     using P = DropTestParameters;
@@ -89,32 +129,14 @@ const std::vector<Entry>& entries()
         number("density", &P::density, 0.0, true, 1.0e5, false, "kg/m^3", "grain density rho_p"),
         number("viscosity", &P::viscosity, 0.0, true, 10.0, false, "Pa s",
                "fluid dynamic viscosity mu"),
-        {"normalModel", "hertz | linear", "dry normal contact law",
-         [](P& p, const std::string& text) {
-             if (text == "hertz")
-                 p.normalModel = dem::NormalModel::hertz;
-             else if (text == "linear")
-                 p.normalModel = dem::NormalModel::linear;
-             else
-                 throw ParameterError("'" + text + "' is neither hertz nor linear");
-         },
-         [](const P& p) {
-             return std::string(p.normalModel == dem::NormalModel::hertz ? "hertz" : "linear");
-         }},
-        number("youngModulus", &P::youngModulus, 0.0, true, 1.0e13, false, "Pa",
-               "Young's modulus E of grain and wall (hertz)"),
-        number("poissonRatio", &P::poissonRatio, 0.0, false, 0.5, true, "",
-               "Poisson ratio nu (hertz)"),
-        number("normalStiffness", &P::normalStiffness, 0.0, true, 1.0e12, false, "N/m",
-               "normal spring stiffness k_n (linear)"),
-        number("restitution", &P::restitution, 0.0, true, 1.0, false, "",
-               "dry restitution the dashpot is set for"),
-        number("apparentRadiusRatio", &P::apparentRadiusRatio, 1.0, true, 2.0, false, "",
-               "lubrication reach: apparent radius / radius"),
-        number("roughnessRatio", &P::roughnessRatio, 0.0, true, 0.1, false, "",
-               "smallest squeeze gap h_min / radius (surface roughness)"),
-        onOff("elastohydrodynamicGap", &P::elastohydrodynamicGap,
-              "h_min grows to the elastohydrodynamic film when thicker"),
+        contactChoice("normalModel", &P::normalModel),
+        contactNumber("youngModulus", &P::youngModulus),
+        contactNumber("poissonRatio", &P::poissonRatio),
+        contactNumber("normalStiffness", &P::normalStiffness),
+        contactNumber("restitution", &P::restitution),
+        contactNumber("apparentRadiusRatio", &P::apparentRadiusRatio),
+        contactNumber("roughnessRatio", &P::roughnessRatio),
+        contactOnOff("elastohydrodynamicGap", &P::elastohydrodynamicGap),
         number("stokesMin", &P::stokesMin, 0.0, true, 1.0e6, false, "",
                "smallest Stokes number of the sweep"),
         number("stokesMax", &P::stokesMax, 0.0, true, 1.0e6, false, "",
@@ -169,6 +191,10 @@ void setEntry(DropTestParameters& p, const std::string& name, const std::string&
 
 void checkConsistent(const DropTestParameters& p)
 {
+    if (!(p.apparentRadiusRatio > 1.0))
+        throw ParameterError("apparentRadiusRatio " + formatNumber(p.apparentRadiusRatio) +
+                             ": the drop test measures e where the lubrication reach begins; "
+                             "valid (1, 100]");
     if (!(p.stokesMax > p.stokesMin))
         throw ParameterError("stokesMax (" + formatNumber(p.stokesMax) +
                              ") must be larger than stokesMin (" + formatNumber(p.stokesMin) + ")");
@@ -178,9 +204,15 @@ void checkConsistent(const DropTestParameters& p)
 
 void readInputFile(const std::string& fileName, DropTestParameters& parameters)
 {
+    // A directory opens as a stream on Linux, then reads as empty
+    std::error_code error;
+    if (std::filesystem::is_directory(fileName, error))
+        throw ParameterError("input file " + fileName +
+                             ": is a directory; give a file of 'name value' lines");
     std::ifstream in(fileName);
     if (!in) throw ParameterError("input file " + fileName + ": cannot be read");
     std::string line;
+    std::set<std::string> seen;
     for (int number = 1; std::getline(in, line); ++number) {
         line = line.substr(0, line.find('#'));
         std::istringstream words(line);
@@ -191,6 +223,9 @@ void readInputFile(const std::string& fileName, DropTestParameters& parameters)
         if (!(words >> value)) throw ParameterError(where + ": no value");
         if (words >> extra)
             throw ParameterError(where + ": one value expected, also got '" + extra + "'");
+        // Within one file a name once (a later file or option may override)
+        if (!seen.insert(name).second)
+            throw ParameterError(where + ": given twice in this file; keep one");
         setEntry(parameters, name, value, where);
     }
 }
@@ -202,6 +237,10 @@ CommandLine parseCommandLine(const std::vector<std::string>& arguments)
         const std::string& argument = arguments[i];
         if (argument == "-h" || argument == "--help") {
             command.help = true;
+            continue;
+        }
+        if (argument == "--print-defaults") {
+            command.printDefaults = true;
             continue;
         }
         if (argument.rfind("--", 0) != 0)
@@ -232,7 +271,8 @@ void printUsage(std::ostream& out, const std::string& program)
         << "Immersed sphere-wall impacts with the lubrication contact model, swept over\n"
         << "log-spaced Stokes numbers St = density diameter v / (9 viscosity); writes\n"
         << "impactVelocity,St,e,e_over_e_dry to the output CSV and prints a table.\n"
-        << "FILE holds 'name value' lines ('#' comments); later options override it.\n\n";
+        << "FILE holds 'name value' lines ('#' comments); later options override it.\n"
+        << "--print-defaults prints the contact parameters in effect and exits.\n\n";
     const DropTestParameters defaults;
     out << std::left << std::setw(22) << "name" << std::setw(14) << "default" << std::setw(26)
         << "valid range"
@@ -240,6 +280,13 @@ void printUsage(std::ostream& out, const std::string& program)
     for (const Entry& entry : entries())
         out << std::setw(22) << entry.name << std::setw(14) << entry.get(defaults) << std::setw(26)
             << entry.range << entry.meaning << '\n';
+}
+
+void printContactParameters(std::ostream& out, const DropTestParameters& parameters)
+{
+    for (const Entry& entry : entries())
+        if (dem::findContactParameter(entry.name))
+            out << entry.name << ' ' << entry.get(parameters) << '\n';
 }
 
 void printParameters(std::ostream& out, const DropTestParameters& parameters)

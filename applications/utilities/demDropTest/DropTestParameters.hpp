@@ -10,6 +10,7 @@
 
 #pragma once
 
+#include "slurryDem/contact/ContactSchema.hpp"
 #include "slurryDem/contact/ContactSettings.hpp"
 
 #include <iosfwd>
@@ -26,17 +27,19 @@ struct DropTestParameters
     double density = 2650.0;   // [kg/m^3]
     double viscosity = 1.0e-3; // [Pa s]
 
-    // Dry contact (head-on, frictionless).
-    dem::NormalModel normalModel = dem::NormalModel::hertz;
-    double youngModulus = 7.0e10;   // [Pa], Hertz
-    double poissonRatio = 0.25;     // Hertz
-    double normalStiffness = 1.0e4; // [N/m], linear
-    double restitution = 0.9;       // dry restitution the dashpot is set for
+    // Dry contact (head-on, frictionless) and lubrication: the defaults
+    // are the contact table's (slurryDem/contact/ContactSchema.hpp), the
+    // same as the coupling's.
+    dem::NormalModel normalModel = dem::ContactSettings{}.normalModel;
+    double youngModulus = dem::contactDefault("youngModulus");       // [Pa], Hertz
+    double poissonRatio = dem::contactDefault("poissonRatio");       // Hertz
+    double normalStiffness = dem::contactDefault("normalStiffness"); // [N/m], linear
+    double restitution = dem::contactDefault("restitution"); // dry restitution of the dashpot
 
     // Lubrication contact model: reach and smallest gap as fractions of a.
-    double apparentRadiusRatio = 1.1;
-    double roughnessRatio = 3.0e-4;
-    bool elastohydrodynamicGap = true;
+    double apparentRadiusRatio = dem::contactDefault("apparentRadiusRatio");
+    double roughnessRatio = dem::contactDefault("roughnessRatio");
+    bool elastohydrodynamicGap = dem::contactDefault("elastohydrodynamicGap") != 0.0;
 
     // Sweep: log-spaced Stokes numbers.
     double stokesMin = 1.0;
@@ -60,6 +63,7 @@ struct CommandLine
 {
     DropTestParameters parameters;
     bool help = false;
+    bool printDefaults = false;
 };
 
 // Parses argv (after the program name); throws ParameterError.
@@ -71,6 +75,10 @@ void readInputFile(const std::string& fileName, DropTestParameters& parameters);
 
 // Every entry with its unit, valid range, default and meaning.
 void printUsage(std::ostream& out, const std::string& program);
+
+// The contact parameters in effect, "key value" lines in the contact
+// table's spelling (what --print-defaults prints with no other option).
+void printContactParameters(std::ostream& out, const DropTestParameters& parameters);
 
 // The parameters in effect, one "name value" line each (input-file syntax).
 void printParameters(std::ostream& out, const DropTestParameters& parameters);

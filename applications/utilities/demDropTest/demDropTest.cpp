@@ -100,6 +100,10 @@ int main(int argc, char* argv[])
         printUsage(std::cout, "demDropTest");
         return 0;
     }
+    if (command.printDefaults) {
+        printContactParameters(std::cout, command.parameters);
+        return 0;
+    }
     const DropTestParameters& p = command.parameters;
     std::cout << "demDropTest: immersed sphere-wall impacts (no gravity, no drag; e from the\n"
               << "speeds entering and leaving the lubrication range)\n";

@@ -18,6 +18,8 @@ System<2> denseBed(int count, int perRow, const BedModel& model)
     const double rowPitch = 0.5 * std::sqrt(3.0) * pitch;
 
     SystemConfig<2> config;
+
+    config.contact.lubrication = false; // dry unless the test says otherwise
     config.gravity = Vec2(0.0, -9.81);
     config.fluidViscosity = 1.0e-3;
     config.contact.normalModel = model.normal;

@@ -7,6 +7,7 @@
 
 #pragma once
 
+#include "slurryDem/contact/ContactSchema.hpp"
 #include "slurryDem/contact/Lubrication.hpp"
 #include "slurryDem/contact/NormalForce.hpp"
 
@@ -17,32 +18,32 @@ enum class TangentialModel { frictionless, coulombSpring };
 
 struct ContactSettings
 {
-    NormalModel normalModel = NormalModel::linear;
+    NormalModel normalModel = NormalModel(int(contactDefault("normalModel")));
     // Dry normal coefficient of restitution, in (0, 1].
-    double restitution = 0.9;
+    double restitution = contactDefault("restitution");
     // Linear law: normal spring stiffness k_n [N/m]; see
     // linearStiffnessFromCollisionTime to give a collision time instead.
-    double normalStiffness = 1.0e4;
+    double normalStiffness = contactDefault("normalStiffness");
     // Linear law: k_t / k_n (2/7 makes tangential and normal periods match).
-    double tangentialStiffnessRatio = 2.0 / 7.0;
+    double tangentialStiffnessRatio = contactDefault("tangentialStiffnessRatio");
     // Hertz law (and the elastohydrodynamic gap): quartz-like sand.
-    double youngModulus = 7.0e10; // [Pa]
-    double poissonRatio = 0.25;
+    double youngModulus = contactDefault("youngModulus"); // [Pa]
+    double poissonRatio = contactDefault("poissonRatio");
 
-    TangentialModel tangentialModel = TangentialModel::coulombSpring;
-    double frictionCoefficient = 0.5;
+    TangentialModel tangentialModel = TangentialModel(int(contactDefault("tangentialModel")));
+    double frictionCoefficient = contactDefault("frictionCoefficient");
 
     // The reference's lubrication contact model (needs fluid viscosity).
-    bool lubrication = false;
+    bool lubrication = contactDefault("lubrication") != 0.0;
     // Roughness gap as a fraction of the particle radius (mean radius of a
     // pair): the smallest gap the squeeze force is evaluated at.
-    double roughnessRatio = 1.0e-3;
+    double roughnessRatio = contactDefault("roughnessRatio");
     // Use the elastohydrodynamic film thickness as h_min when it is larger.
-    bool elastohydrodynamicGap = true;
+    bool elastohydrodynamicGap = contactDefault("elastohydrodynamicGap") != 0.0;
 
     // Hertz collision time shortens with impact speed: the time-step guard
     // uses this largest expected relative normal speed [m/s].
-    double maximumImpactSpeed = 1.0;
+    double maximumImpactSpeed = contactDefault("maximumImpactSpeed");
 };
 
 // E* = E / (2 (1 - nu^2)): two bodies (or a body and a wall) of this material.
@@ -54,6 +55,12 @@ double effectiveShearModulus(const ContactSettings& settings);
 LinearNormal makeLinearNormal(const ContactSettings& settings);
 HertzNormal makeHertzNormal(const ContactSettings& settings);
 ApparentRadiusLubrication makeLubrication(const ContactSettings& settings, double viscosity);
+
+// One member through the table's encoding (choice: index, onOff: 0 or 1);
+// throws std::invalid_argument for a key that is not a member of
+// ContactSettings or a value outside its range.
+void setContactParameter(ContactSettings& settings, std::string_view key, double value);
+double contactParameterValue(const ContactSettings& settings, std::string_view key);
 
 // Linear stiffness giving collision time t_c at restitution e for a pair of
 // effective mass m*: k = m* (pi^2 + ln^2 e) / t_c^2.
