@@ -86,6 +86,12 @@ slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
 add_test(NAME tutorial_dropTest
          COMMAND ${CMAKE_SOURCE_DIR}/tutorials/dropTest/check --run --binary $<TARGET_FILE:demDropTest>)
 set_tests_properties(tutorial_dropTest PROPERTIES LABELS tutorial TIMEOUT 300)
+# Every front end reads the same contact defaults: the coupling's dump, demDropTest --print-defaults
+add_test(NAME contactDefaults_frontEndsAgree
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cases/contactDefaults/run $<TARGET_FILE:demDropTest>)
+set_tests_properties(contactDefaults_frontEndsAgree PROPERTIES LABELS case TIMEOUT 300)
+add_test(NAME demDropTest_rejects_bad_input
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cases/demDropTest/badInput $<TARGET_FILE:demDropTest>)
 add_test(NAME demDropTest_rejects_bad_option COMMAND demDropTest --viscosity -1)
 set_tests_properties(demDropTest_rejects_bad_option PROPERTIES
     PASS_REGULAR_EXPRESSION "option --viscosity: -1 is outside the range; valid range \\(0, 10\\] Pa s")
@@ -107,11 +113,25 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         overlapping overlappingRelaxed outsideMesh stepAboveCritical meshNotOneCellThick
         noWallPatches particlesMissing particlesTruncated particlesGarbage
         restartParticlesTruncated restartParticlesGarbage particleNaNVelocity
-        particleRunawayVelocity divergingRun dragCouplingUnknown)
+        particleRunawayVelocity divergingRun dragCouplingUnknown
+        # issue 17
+        emptyChannel lastGrainLeaves seedNoParticle seedKeywordMisspelt seedSubKeywordMisspelt
+        demPropertiesMissing demPropertiesEmpty demPropertiesBrokenHeader
+        demPropertiesRemovedAtRestart coeffsKeywordMisspelt coeffsOfModelWithout
+        coeffsOfModelNotSelected bandwidthHuge grainInsideWall grainWiderThanChannel
+        duplicateParticleId radiusTiny spinHuge coincidentRelaxed particlesUnknownKeyword
+        nParticlesNonInteger restartWaitingInconsistent restartHistoryUnequal
+        restartHistoryPartnerMissing restartNegativeCounter restartNegativeTime
+        nSubstepsNonInteger duplicateKey collisionTimeWithStiffness gravityAlongEmpty
+        contactNotNumber writeIntervalNegative endTimeNegative serialRestartOfDecomposed)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable
 slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
+# One solver per case folder, no stale lock after a kill
+slurry_case_test(caseLock_secondSolverRefused caseLock/run)
+# ... with purgeWrite 1: the old time removed only after the new one is complete
+slurry_case_test(killWhileWriting_purgeWrite killWhileWriting/run -n 3 -p 1)
 
 # Channel tutorials: Allrun -short in a temporary copy; channelStats.dat header
 # and rows (sand slower than the fluid), report lines, plots/channelStats.png, VTK indexes

@@ -14,6 +14,47 @@ const bool hasParticles =
     IOobject("demProperties", runTime.constant(), mesh)
    .typeHeaderOk<IOdictionary>(true);
 
+// Not water only by mistake: a demProperties that does not read, or the
+// particles' files without it, stop the run
+if (!hasParticles)
+{
+    const fileName demFile(runTime.globalPath()/runTime.constant()/"demProperties");
+    if (isFile(demFile))
+    {
+        FatalErrorInFunction
+            << "constant/demProperties (" << demFile << ") is not a readable"
+            << " dictionary: it is empty or its FoamFile header is broken." << nl
+            << "    Fix it (a FoamFile { version 2.0; format ascii; class"
+            << " dictionary; object demProperties; } header, then the keywords),"
+            << " or, for a run of water only, remove it and the particles files"
+            << exit(FatalError);
+    }
+    const fileName timeDir(runTime.globalPath()/runTime.timeName());
+    for (const word f : {"particles", "particleDragCoeff", "particleForceExplicit"})
+    {
+        if (isFile(timeDir/f) || isFile(runTime.timePath()/f))
+        {
+            FatalErrorInFunction
+                << "the start time has " << f << " (" << timeDir/f << ") but the case"
+                << " has no constant/demProperties: the run would ignore the grains"
+                << " and keep their last porosity and drag frozen." << nl
+                << "    Give constant/demProperties (the particles' material and"
+                << " contact law), or, for a run of water only, remove "
+                << "particles, particleDragCoeff and particleForceExplicit from "
+                << runTime.timeName() << exit(FatalError);
+        }
+    }
+    const fileName couplingFile(runTime.globalPath()/runTime.constant()/"couplingProperties");
+    if (isFile(couplingFile))
+    {
+        FatalErrorInFunction
+            << "the case has constant/couplingProperties but no constant/demProperties:"
+            << " the run would ignore the grains." << nl << "    Give"
+            << " constant/demProperties, or remove couplingProperties for a run of"
+            << " water only" << exit(FatalError);
+    }
+}
+
 // Before any field is read: a start time left incomplete by a run killed
 // while writing stops here with the previous complete time
 if (hasParticles)

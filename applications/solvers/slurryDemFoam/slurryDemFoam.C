@@ -25,6 +25,9 @@ Description
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "demCloud.H"
+#include "checkedDict.H"
+#include "slurryTime.H"
+#include "caseLock.H"
 
 #include <malloc.h>
 
@@ -48,7 +51,13 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+
+    Info<< "Create time\n" << endl;
+    // purgeWrite after the particles are written; time controls checked
+    slurry::slurryTime runTime(Time::controlDictName, args);
+    // One solver per case folder
+    const slurry::caseLock lock(runTime);
+    #include "checkDecomposed.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createTimeControls.H"
@@ -98,6 +107,8 @@ int main(int argc, char *argv[])
         {
             particles->write();
         }
+        // Only now, the new time complete: purgeWrite's removal
+        runTime.purgeComplete();
 
         runTime.printExecutionTime(Info);
     }

@@ -4,7 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "diameterDistribution.H"
-#include "checkedRead.H"
+#include "checkedDict.H"
 #include "OStringStream.H"
 
 const Foam::Enum<Foam::seeding::diameterDistribution::distributionType>
@@ -27,38 +27,38 @@ Foam::seeding::diameterDistribution::diameterDistribution
     mean_(0),
     sigma_(0)
 {
-    const validRange positive{0, GREAT, true, false};
-
-    if (!dict.found("type", keyType::LITERAL))
+    slurry::checkedDict c(dict);
+    const slurry::validRange positive{0, 0.1, true, false};
+    const wordList types(typeNames.sortedToc());
+    if (!c.found("type"))
     {
         FatalIOErrorInFunction(dict)
-            << "mandatory keyword 'type' missing in " << dict.name()
-            << "; valid types: " << flatOutput(typeNames.sortedToc())
-            << exit(FatalIOError);
+            << "missing keyword type in " << dict.name() << "; valid types: "
+            << flatOutput(types) << exit(FatalIOError);
     }
-    type_ = typeNames.get("type", dict);
+    type_ = typeNames[c.choice("type", "fixed", types)];
 
     switch (type_)
     {
         case distributionType::fixed:
         {
-            mean_ = getInRange(dict, "value", positive);
+            mean_ = c.requiredNumber("value", positive, "diameter, m");
             min_ = max_ = mean_;
             break;
         }
         case distributionType::uniform:
         {
-            min_ = getInRange(dict, "min", positive);
-            max_ = getInRange(dict, "max", {min_, GREAT, false, false});
+            min_ = c.requiredNumber("min", positive, "smallest diameter, m");
+            max_ = c.requiredNumber("max", {min_, 0.1, false, false}, "largest diameter, m");
             mean_ = 0.5*(min_ + max_);
             break;
         }
         case distributionType::normal:
         {
-            mean_ = getInRange(dict, "mean", positive);
-            sigma_ = getInRange(dict, "sigma", positive);
-            min_ = getInRange(dict, "min", {0, mean_, true, false});
-            max_ = getInRange(dict, "max", {mean_, GREAT, false, false});
+            mean_ = c.requiredNumber("mean", positive, "mean diameter, m");
+            sigma_ = c.requiredNumber("sigma", positive, "standard deviation, m");
+            min_ = c.requiredNumber("min", {0, mean_, true, false}, "smallest diameter, m");
+            max_ = c.requiredNumber("max", {mean_, 0.1, false, false}, "largest diameter, m");
             if (max_ - min_ < 1e-3*sigma_)
             {
                 FatalIOErrorInFunction(dict)
@@ -70,6 +70,7 @@ Foam::seeding::diameterDistribution::diameterDistribution
             break;
         }
     }
+    c.checkUnknown();
 }
 
 

@@ -43,7 +43,7 @@ Usage
 #include "polyMesh.H"
 #include "IOdictionary.H"
 #include "Random.H"
-#include "checkedRead.H"
+#include "checkedDict.H"
 #include "diameterDistribution.H"
 #include "seedingDomain.H"
 #include "overlapGrid.H"
@@ -160,41 +160,45 @@ int main(int argc, char *argv[])
 
     // Settings
 
-    const scalar cv =
-        getInRange(seedDict, "concentration", {0, 1, true, true});
-
-    if (!seedDict.isDict("diameter"))
-    {
-        FatalIOErrorInFunction(seedDict)
-            << "mandatory sub-dictionary 'diameter' missing in "
-            << seedDict.name() << ", e.g. diameter { type fixed; value 0.6e-3; }"
-            << "; valid types: "
-            << flatOutput(diameterDistribution::typeNames.sortedToc())
-            << exit(FatalIOError);
-    }
-    const diameterDistribution diameters(seedDict.subDict("diameter"));
-
-    const label seed = seedDict.getOrDefault<label>("seed", 1);
-    const scalar wallGap =
-        getInRangeOrDefault(seedDict, "wallGap", 0, {0, GREAT, false, false});
-    vector velocity = seedDict.getOrDefault<vector>("velocity", Zero);
-    const label maxAttempts = label
+    // A keyword given twice stops (OpenFOAM lets the last one win)
+    slurry::checkDuplicates(seedDict.objectPath());
+    // Every keyword through checkedDict: ranges, integers, and unknown
+    // keywords (typos) refused with the valid ones
+    slurry::checkedDict sd(seedDict);
+    const scalar cv = sd.requiredNumber
     (
-        getInRangeOrDefault
+        "concentration", {0, 1, true, true}, "volumetric solid concentration"
+    );
+    const diameterDistribution diameters
+    (
+        sd.subDict
         (
-            seedDict, "maxAttempts", 1000000, {1, labelMax, false, false}
+            "diameter", "e.g. diameter { type fixed; value 0.6e-3; }; valid types: fixed uniform normal"
         )
     );
+    const label seed = sd.integer("seed", 1, 0, labelMax, "random seed");
+    const scalar wallGap = sd.number
+    (
+        "wallGap", 0, {0, 100, false, false}, "extra wall clearance, a fraction of the radius"
+    );
+    const vector velocity = sd.vectorValue("velocity", Zero, 1e4, "initial velocity, m/s");
+    const label maxAttempts = sd.integer
+    (
+        "maxAttempts", 1000000, 1, labelMax, "failed attempts for one particle"
+    );
+    sd.allow("region");  // read by seedingDomain
+    sd.checkUnknown();
 
     const seedingDomain domain(mesh, seedDict, wallGap);
     domain.report(Info);
 
     if (domain.twoD() && mag(velocity[domain.emptyDir()]) > 0)
     {
-        WarningInFunction
-            << "velocity " << velocity << " has a component in the empty"
-            << " direction of the 2D mesh: set to zero" << endl;
-        velocity[domain.emptyDir()] = 0;
+        FatalIOErrorInFunction(seedDict)
+            << "keyword velocity = " << velocity << " in " << seedDict.name()
+            << " has a component along the empty direction of the 2D mesh:"
+            << " grains move in the plane of the mesh only; give a velocity"
+            << " in that plane" << exit(FatalIOError);
     }
 
     // Sizes
@@ -238,6 +242,19 @@ int main(int argc, char *argv[])
             << "    Hint: seed at most concentration " << limit*cvPerFill
             << " (narrow channels jam a little below it) and reach denser"
             << " packs by settling or compacting them in slurryDemFoam."
+            << exit(FatalIOError);
+    }
+
+    if (n == 0)
+    {
+        FatalIOErrorInFunction(seedDict)
+            << "keyword concentration = " << cv << " in " << seedDict.name()
+            << " gives no particle of diameter " << diameters.description().c_str()
+            << " in the region (solid volume " << cv*domain.regionVolume()
+            << " m3, one grain " << sphereVolume(diameters.maxDiameter()) << " m3):"
+            << " nothing would be seeded." << nl << "    Raise concentration,"
+            << " enlarge the region or seed smaller grains; for a channel without"
+            << " grains write no particles file and remove constant/demProperties"
             << exit(FatalIOError);
     }
 

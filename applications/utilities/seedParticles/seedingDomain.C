@@ -6,6 +6,7 @@
 // tetrahedron.H first: it completes tetPoints before its inline functions
 #include "tetrahedron.H"
 #include "seedingDomain.H"
+#include "checkedDict.H"
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "wallPolyPatch.H"
@@ -94,18 +95,22 @@ void Foam::seeding::seedingDomain::readRegion(const dictionary& seedDict)
         return;
     }
 
-    const dictionary& dict = seedDict.subDict("region");
-    const word type = dict.getOrDefault<word>("type", "box");
-    if (type != "box")
+    slurry::checkedDict sd(seedDict);
+    const dictionary& dict = sd.subDict("region", "e.g. region { type box; min (0 0 0); max (0.5 2e-3 6e-4); }");
+    slurry::checkedDict c(dict);
+    c.choice("type", "box", {"box"});
+    for (const word key : {"min", "max"})
     {
-        FatalIOErrorInFunction(dict)
-            << "keyword 'type' in " << dict.name() << ": unknown region type "
-            << type << "; valid types: (box)"
-            << exit(FatalIOError);
+        if (!c.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "missing keyword " << key << " in " << dict.name()
+                << " (a corner of the box, m)" << exit(FatalIOError);
+        }
     }
-
-    const point boxMin = dict.get<point>("min");
-    const point boxMax = dict.get<point>("max");
+    const point boxMin = c.vectorValue("min", Zero, 1e6, "lower corner of the box, m");
+    const point boxMax = c.vectorValue("max", Zero, 1e6, "upper corner of the box, m");
+    c.checkUnknown();
 
     for (direction d = 0; d < vector::nComponents; ++d)
     {

@@ -4,7 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloudImpl.H"
-#include "demSettings.H"
+#include "checkedDict.H"
 #include "fvc.H"
 #include "interpolation.H"
 #include "interpolationCellPoint.H"
@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 
+#include "slurryDem/contact/ContactSchema.hpp"
 #include "slurryDem/contact/ContactSettings.hpp"
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * //
@@ -85,6 +86,36 @@ Foam::string restartHint(const Foam::Time& runTime)
         " set startFrom startTime; startTime " + prev + "; in system/controlDict.";
 }
 
+// Grain radii the DEM accepts [m]: below a micrometre the critical step
+// vanishes (and Brownian motion, not contact, would matter)
+const scalar minRadius = 1e-6;
+const scalar maxRadius = 0.1;
+
+// A list of the particles file, its parse errors told as such
+template<class ListType>
+ListType readList(const Foam::dictionary& file, const Foam::word& key)
+{
+    const bool threw = Foam::FatalIOError.throwExceptions();
+    const bool threwF = Foam::FatalError.throwExceptions();
+    ListType l;
+    try
+    {
+        l = file.get<ListType>(key);
+    }
+    catch (const Foam::error& e)
+    {
+        Foam::FatalIOError.throwExceptions(threw);
+        Foam::FatalError.throwExceptions(threwF);
+        FatalIOErrorInFunction(file)
+            << "cannot read the list " << key << " of " << file.name() << ": "
+            << e.message().c_str() << "; the file is truncated or corrupt"
+            << Foam::exit(Foam::FatalIOError);
+    }
+    Foam::FatalIOError.throwExceptions(threw);
+    Foam::FatalError.throwExceptions(threwF);
+    return l;
+}
+
 // Spin as a Foam vector: 2D spin is the z component
 Foam::vector spinToFoam(double w) { return Foam::vector(0, 0, w); }
 Foam::vector spinToFoam(const slurry::dem::Vec3& w) { return Foam::vector(w[0], w[1], w[2]); }
@@ -133,54 +164,80 @@ Foam::point Foam::slurry::demCloudImpl<Dim>::toFoamPoint(const DemVec& d) const
 template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config)
 {
-    const dictionary& d = demDict_;
-    checkKeywords(d, {"FoamFile", "density", "apparentRadiusRatio", "rotation", "skin", "contact",
-        "overlapTolerance", "relaxOverlaps"});
-    density_ = readRequiredScalar(d, "density", 0, GREAT, true, false, "particle density, kg/m3");
-    apparentRadiusRatio_ = readScalar(d, "apparentRadiusRatio", 1.0, 1.0, 100.0, false, false,
-        "lubrication reach R_I/R_T, 1 for none");
-    config.rotation = d.getOrDefault<bool>("rotation", true);
-    config.skin = readScalar(d, "skin", 0, 0, GREAT, false, false, "neighbour-list skin, m; 0 for automatic");
-    overlapTolerance_ = readScalar(d, "overlapTolerance", 0.01, 0, 1, false, false,
-        "largest particle overlap at start, a fraction of the smaller radius");
-    relaxOverlaps_ = d.getOrDefault<bool>("relaxOverlaps", false);
+    // Every keyword through checkedDict: range-checked, integers refusing
+    // non-integers, unknown keywords (typos) refused with the valid ones
+    checkedDict d(demDict_);
+    density_ = d.requiredNumber("density", {0, 1e5, true, false}, "particle density, kg/m3");
+    const dem::ContactParameter& ar = *dem::findContactParameter("apparentRadiusRatio");
+    apparentRadiusRatio_ = d.number("apparentRadiusRatio", ar.defaultValue,
+        {ar.lower, ar.upper, ar.lowerOpen, ar.upperOpen}, "lubrication reach R_I/R_T, 1 for none");
+    config.rotation = d.onOff("rotation", true);
+    config.skin = d.number("skin", 0, {0, 1, false, false}, "neighbour-list skin, m; 0 for automatic");
+    overlapTolerance_ = d.number("overlapTolerance", 0.01, {0, 1, false, false},
+        "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
+    relaxOverlaps_ = d.onOff("relaxOverlaps", false);
 
     const uniformDimensionedVectorField g
     (
         IOobject("g", mesh_.time().constant(), mesh_, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
         dimensionedVector(dimAcceleration, Zero)
     );
+    checkGravity(g);
     config.gravity = toDem(g.value());
     config.fluidDensity = fields_.rho.value();
     config.fluidViscosity = fields_.rho.value()*gAverage(fields_.nu.primitiveField());
     // p excludes the hydrostatic part: buoyancy is applied by the DEM
     config.buoyancy = true;
 
-    const dictionary& c = d.subDict("contact");
-    checkKeywords(c, {"normalModel", "restitution", "normalStiffness", "collisionTime",
-        "tangentialStiffnessRatio", "youngModulus", "poissonRatio", "tangentialModel",
-        "frictionCoefficient", "lubrication", "roughnessRatio", "elastohydrodynamicGap",
-        "maximumImpactSpeed", "stepsPerCollision"});
+    // The contact sub-dictionary: keys, defaults and ranges from the DEM
+    // library's one table (slurryDem/contact/ContactSchema.hpp)
+    checkedDict c(d.subDict("contact", "the contact law"));
     dem::ContactSettings& s = config.contact;
-    s.normalModel = readChoice(c, "normalModel", "linear", {"linear", "hertz"}) == "hertz"
-        ? dem::NormalModel::hertz : dem::NormalModel::linear;
-    s.restitution = readScalar(c, "restitution", 0.9, 0, 1, true, false, "dry normal restitution");
-    s.normalStiffness = readScalar(c, "normalStiffness", 1e4, 0, GREAT, true, false, "linear spring, N/m");
-    s.tangentialStiffnessRatio = readScalar(c, "tangentialStiffnessRatio", 2.0/7.0, 0, 10, true, false);
-    s.youngModulus = readScalar(c, "youngModulus", 7e10, 0, GREAT, true, false, "Pa");
-    s.poissonRatio = readScalar(c, "poissonRatio", 0.25, 0, 0.5, false, true);
-    s.tangentialModel = readChoice(c, "tangentialModel", "coulombSpring", {"coulombSpring", "frictionless"})
-        == "frictionless" ? dem::TangentialModel::frictionless : dem::TangentialModel::coulombSpring;
-    s.frictionCoefficient = readScalar(c, "frictionCoefficient", 0.5, 0, 10, false, false);
-    s.lubrication = c.getOrDefault<bool>("lubrication", true);
-    s.roughnessRatio = readScalar(c, "roughnessRatio", 1e-3, 0, 1, true, false,
-        "h_min as a fraction of the radius");
-    s.elastohydrodynamicGap = c.getOrDefault<bool>("elastohydrodynamicGap", true);
-    s.maximumImpactSpeed = readScalar(c, "maximumImpactSpeed", 1, 0, GREAT, true, false, "m/s");
+    for (const dem::ContactParameter& p : dem::contactParameters)
+    {
+        if (!p.inSettings) continue;
+        const word key(std::string(p.key));
+        scalar v = p.defaultValue;
+        if (p.kind == dem::ParameterKind::real)
+        {
+            v = c.number(key, p.defaultValue, {p.lower, p.upper, p.lowerOpen, p.upperOpen},
+                std::string(p.meaning).c_str());
+        }
+        else if (p.kind == dem::ParameterKind::onOff)
+        {
+            v = c.onOff(key, p.defaultValue != 0) ? 1 : 0;
+        }
+        else
+        {
+            wordList choices;
+            for (const std::string_view w : p.choices) if (!w.empty()) choices.append(word(std::string(w)));
+            v = p.choiceIndex(c.choice(key, word(p.defaultText()), choices));
+        }
+        dem::setContactParameter(s, p.key, v);
+    }
     config.timeStepGuard.stepsPerCollision =
-        readScalar(c, "stepsPerCollision", config.timeStepGuard.stepsPerCollision, 1, 1000);
-    collisionTime_ = readScalar(c, "collisionTime", 0, 0, GREAT, false, false,
+        c.number("stepsPerCollision", config.timeStepGuard.stepsPerCollision, {1, 1000, false, false},
+            "DEM steps per collision time");
+    collisionTime_ = c.number("collisionTime", 0, {0, 1, false, false},
         "linear law: collision time, s; 0 to use normalStiffness");
+    if (collisionTime_ > 0 && (c.found("normalStiffness") || s.normalModel == dem::NormalModel::hertz))
+    {
+        FatalIOErrorInFunction(c.dict())
+            << "keyword collisionTime = " << collisionTime_ << " in " << c.dict().name()
+            << (c.found("normalStiffness") ? " and normalStiffness are both given: collisionTime sets"
+                " the stiffness of the linear law; keep one of them"
+                : " is for the linear law; normalModel is hertz (it uses youngModulus and poissonRatio)")
+            << exit(FatalIOError);
+    }
+    c.checkUnknown();
+    d.checkUnknown();
+    Info<< "DEM contact parameters in effect:";
+    for (const dem::ContactParameter& p : dem::contactParameters)
+    {
+        const scalar v = p.inSettings ? dem::contactParameterValue(s, p.key) : apparentRadiusRatio_;
+        Info<< " " << std::string(p.key).c_str() << " " << p.valueText(v).c_str() << ";";
+    }
+    Info<< nl << endl;
 
     addWalls(config);
     addPeriodicity(config);
@@ -557,23 +614,43 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     explicitRatio_(0),
     globalCount_(0)
 {
-    const dictionary& cd = couplingDict_;
-    checkKeywords(cd, {"FoamFile", "nSubsteps", "dragModel", "porosityModel", "porosityMin",
-        "interpolation", "recycleOutflow", "inletPatch", "frozenParticles", "dividedCoeffs",
-        "diffusionCoeffs", "centreCellCoeffs", "ErgunWenYuCoeffs", "DiFeliceCoeffs", "dragCoupling"});
-    nSubsteps_ = label(readScalar(cd, "nSubsteps", 100, 1, 1e7, false, false, "DEM substeps per fluid step"));
-    porosityMin_ = readScalar(cd, "porosityMin", 0.2, 0, 1, true, true, "eps_min, the porosity clip");
-    interpolationScheme_ = readChoice(cd, "interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
-    recycle_ = cd.getOrDefault<bool>("recycleOutflow", false);
-    frozen_ = cd.getOrDefault<bool>("frozenParticles", false);
-    explicitDrag_ = readChoice(cd, "dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
+    // A keyword given twice stops (OpenFOAM lets the last one win)
+    checkDuplicates(demDict_.objectPath());
+    checkDuplicates(couplingDict_.objectPath());
+    checkedDict cd(couplingDict_);
+    nSubsteps_ = cd.integer("nSubsteps", 100, 1, 10000000, "DEM substeps per fluid step");
+    porosityMin_ = cd.number("porosityMin", 0.2, {0, 1, true, true}, "eps_min, the porosity clip");
+    interpolationScheme_ = cd.choice("interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
+    recycle_ = cd.onOff("recycleOutflow", false);
+    frozen_ = cd.onOff("frozenParticles", false);
+    explicitDrag_ = cd.choice("dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
+    // The models and their coefficient dictionaries, from the run-time
+    // selection tables: <model>Coeffs only for the selected models (the
+    // models check the keywords inside)
+    const word dragName(cd.choice("dragModel", "ErgunWenYu", dragModel::modelNames()));
+    const word porosityName(cd.choice("porosityModel", "divided", porosityModel::modelNames()));
+    wordList models(dragModel::modelNames());
+    models.append(porosityModel::modelNames());
+    for (const word& m : models)
+    {
+        cd.allow(m + "Coeffs");
+        if (cd.found(m + "Coeffs") && m != dragName && m != porosityName)
+        {
+            FatalIOErrorInFunction(couplingDict_)
+                << "keyword " << m << "Coeffs in " << couplingDict_.name() << " is for the model "
+                << m << ", which is not selected (dragModel " << dragName << ", porosityModel "
+                << porosityName << "): select " << m << " or remove " << m << "Coeffs"
+                << exit(FatalIOError);
+        }
+    }
+    const word inletName(cd.anyWord("inletPatch", "inlet"));
+    cd.checkUnknown();
     if (recycle_)
     {
-        const word inletName(cd.getOrDefault<word>("inletPatch", "inlet"));
         inletPatch_ = mesh_.boundaryMesh().findPatchID(inletName);
         if (inletPatch_ < 0)
         {
-            FatalIOErrorInFunction(cd)
+            FatalIOErrorInFunction(couplingDict_)
                 << "inletPatch " << inletName << " is not a patch of the mesh; patches: "
                 << mesh_.boundaryMesh().names() << exit(FatalIOError);
         }
@@ -647,6 +724,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
         system_->importState(state);
     }
     checkBoundaries(config);
+    checkWallOverlaps();
     if (freshStart_) checkOverlaps(config);
     // Parallel: each processor read all particles; it keeps its own
     if (Pstream::parRun()) distributeAtStart();

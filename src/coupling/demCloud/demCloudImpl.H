@@ -18,6 +18,7 @@ Description
 #include "dragModel.H"
 #include "porosityModel.H"
 #include "IOdictionary.H"
+#include "uniformDimensionedFields.H"
 #include "meshSearch.H"
 #include "foamVtkSeriesWriter.H"
 #include "DynamicList.H"
@@ -169,12 +170,20 @@ class demCloudImpl
             label count = 0;
             label idA = -1, idB = -1;
             scalar overlap = 0, relative = 0;
+            //- Pairs at one point (no contact normal: cannot be relaxed)
+            label coincident = 0;
+            label coincidentA = -1, coincidentB = -1;
         };
         //  (minimum image along periodic axes)
         overlapSummary findOverlaps
         (
             const dem::System<Dim>& system, scalar tolerance
         ) const;
+        //- Every particle against the walls: overlap beyond overlapTolerance
+        //  or wider than the gap between two walls stops the run
+        void checkWallOverlaps() const;
+        //- constant/g: finite, sane, and in the plane of a 2D mesh
+        void checkGravity(const uniformDimensionedVectorField& g) const;
         //- Overlaps at start: stop, or push apart (relaxOverlaps)
         void checkOverlaps(const dem::SystemConfig<Dim>& config);
         //- Stop naming the particle, its position and cell when a state is

@@ -24,6 +24,7 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
             << path << " only." << nl << "    Remove processor*/" << mesh_.time().timeName()
             << "/particles" << exit(FatalError);
     }
+    checkDuplicates(path);
     autoPtr<IOdictionary> filePtr;
     label n = 0;
     labelList id;
@@ -44,12 +45,10 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
             )
         ));
         const dictionary& f = filePtr();
-        n = f.get<label>("nParticles");
-        nextId_ = f.get<label>("nextId");
         id = f.get<labelList>("id");
         position = f.get<vectorField>("position");
         velocity = f.get<vectorField>("velocity");
-        omega = f.getOrDefault<vectorField>("angularVelocity", vectorField(n, Zero));
+        omega = f.getOrDefault<vectorField>("angularVelocity", vectorField(id.size(), Zero));
         radius = f.get<scalarField>("radius");
         if (f.found("force"))
         {
@@ -73,6 +72,30 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     const IOdictionary& file = filePtr();
     freshStart_ = !file.found("demTime");
 
+    // The file as a whole: every keyword known, counts integers and
+    // consistent, ids unique, every value in range (restart state too)
+    checkedDict pf(file);
+    n = pf.integer("nParticles", -1, 0, labelMax/2, "number of particles");
+    nextId_ = pf.integer("nextId", -1, 0, labelMax/2, "the next free particle id, > every id");
+    for (const char* key :
+    {
+        "nParticles", "nextId", "id", "position", "velocity", "angularVelocity", "radius",
+        "waitingId", "waitingPosition", "waitingVelocity", "waitingRadius", "historyParticle",
+        "historyPartner", "historyIsWall", "historyStretch", "force", "torque",
+        "referencePosition", "forcesValid", "demTime"
+    })
+    {
+        if (!pf.found(key) && (word(key) == "nParticles" || word(key) == "nextId"))
+        {
+            FatalIOErrorInFunction(file)
+                << "missing keyword " << key << " in " << path << ": the file is truncated or"
+                << " corrupt" << nl << restartHint(mesh_.time()).c_str() << exit(FatalIOError);
+        }
+        pf.allow(key);
+    }
+    pf.allow("statistics");
+    pf.checkUnknown();
+
     auto checkSize = [&](const char* name, label size)
     {
         if (size != n)
@@ -89,9 +112,26 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     checkSize("angularVelocity", omega.size());
     checkSize("radius", radius.size());
 
-    const dictionary stats(file.subOrEmptyDict("statistics"));
-    nLeft_ = stats.getOrDefault<label>("left", 0);
-    nRecycled_ = stats.getOrDefault<label>("recycled", 0);
+    checkedDict stats(pf.optionalSubDict("statistics"));
+    nLeft_ = stats.integer("left", 0, 0, labelMax/2, "particles that left so far");
+    nRecycled_ = stats.integer("recycled", 0, 0, labelMax/2, "particles re-injected so far");
+    const label nWaitingStat = stats.integer("waiting", -1, 0, labelMax/2, "particles waiting for re-injection");
+    stats.checkUnknown();
+
+    // Ids unique (a repeated id would merge two grains' histories)
+    {
+        labelHashSet seen(2*n);
+        forAll(id, i)
+        {
+            if (!seen.insert(id[i]))
+            {
+                FatalIOErrorInFunction(file)
+                    << "particle id " << id[i] << " appears twice in " << path << " (entries "
+                    << id.find(id[i]) << " and " << i << "): ids must be unique; renumber the"
+                    << " particles or seed again (seedParticles)" << exit(FatalIOError);
+            }
+        }
+    }
 
     cellOfId_.setSize(nextId_, -1);
     KOfId_.setSize(nextId_, 0);
@@ -103,7 +143,24 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         {
             FatalIOErrorInFunction(file)
                 << "particle id " << id[i] << " has radius " << radius[i] << "; radius must be > 0"
-                << exit(FatalIOError);
+                << " (valid [" << minRadius << ", " << maxRadius << "] m)" << exit(FatalIOError);
+        }
+        if (radius[i] < minRadius || radius[i] > maxRadius)
+        {
+            FatalIOErrorInFunction(file)
+                << "particle id " << id[i] << " has radius " << radius[i] << " m: out of range,"
+                << " valid [" << minRadius << ", " << maxRadius << "] m (sand grains; below a"
+                << " micrometre the DEM step would vanish)" << exit(FatalIOError);
+        }
+        // (components: a magnitude would overflow on absurd values)
+        const scalar spin = cmptMax(cmptMag(omega[i]));
+        if (!std::isfinite(spin) || spin*radius[i] > runawaySpeed)
+        {
+            FatalIOErrorInFunction(file)
+                << "particle id " << id[i] << " has angularVelocity " << omega[i] << " rad/s: its"
+                << " surface speed " << spin*radius[i] << " m/s (largest component) is faster than "
+                << runawaySpeed << " m/s; valid: |angularVelocity| radius below " << runawaySpeed
+                << " m/s" << exit(FatalIOError);
         }
         if (!finiteVector(position[i]) || runaway(velocity[i]) || !finiteVector(omega[i]))
         {
@@ -149,23 +206,85 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     // Waiting for re-injection
     if (file.found("waitingId"))
     {
-        const labelList wId(file.get<labelList>("waitingId"));
-        const vectorField wX(file.get<vectorField>("waitingPosition"));
-        const vectorField wV(file.get<vectorField>("waitingVelocity"));
-        const scalarField wR(file.get<scalarField>("waitingRadius"));
-        forAll(wId, i) waiting_.append({wId[i], wX[i], wV[i], wR[i]});
+        const labelList wId(readList<labelList>(file, "waitingId"));
+        const vectorField wX(readList<vectorField>(file, "waitingPosition"));
+        const vectorField wV(readList<vectorField>(file, "waitingVelocity"));
+        const scalarField wR(readList<scalarField>(file, "waitingRadius"));
+        auto checkWaiting = [&](const char* name, label size)
+        {
+            if (size != wId.size())
+            {
+                FatalIOErrorInFunction(file)
+                    << "list " << name << " has " << size << " entries, waitingId has "
+                    << wId.size() << " in " << path << ": the waiting lists must be equally long;"
+                    << " the file is truncated or corrupt" << nl
+                    << restartHint(mesh_.time()).c_str() << exit(FatalIOError);
+            }
+        };
+        checkWaiting("waitingPosition", wX.size());
+        checkWaiting("waitingVelocity", wV.size());
+        checkWaiting("waitingRadius", wR.size());
+        if (nWaitingStat >= 0) checkWaiting("statistics.waiting (the count)", nWaitingStat);
+        labelHashSet seen(id);
+        forAll(wId, i)
+        {
+            if (wId[i] < 0 || wId[i] >= nextId_ || !seen.insert(wId[i]))
+            {
+                FatalIOErrorInFunction(file)
+                    << "waiting particle id " << wId[i] << " in " << path << " is "
+                    << (wId[i] < 0 || wId[i] >= nextId_ ? "outside [0, nextId)" : "also a particle or"
+                    " waiting twice") << ": ids must be unique, in [0, nextId = " << nextId_ << ")"
+                    << exit(FatalIOError);
+            }
+            if (!(wR[i] >= minRadius && wR[i] <= maxRadius) || !finiteVector(wX[i]) || runaway(wV[i]))
+            {
+                FatalIOErrorInFunction(file)
+                    << "waiting particle id " << wId[i] << " in " << path << " has radius " << wR[i]
+                    << ", position " << wX[i] << ", velocity " << wV[i] << "; valid: radius in ["
+                    << minRadius << ", " << maxRadius << "] m, finite position, speed below "
+                    << runawaySpeed << " m/s" << exit(FatalIOError);
+            }
+            waiting_.append({wId[i], wX[i], wV[i], wR[i]});
+        }
+    }
+    else if (nWaitingStat > 0)
+    {
+        FatalIOErrorInFunction(file)
+            << "statistics.waiting is " << nWaitingStat << " but " << path << " has no waitingId"
+            << " list: the file is truncated or corrupt" << nl << restartHint(mesh_.time()).c_str()
+            << exit(FatalIOError);
     }
 
     // Tangential contact history, for an exact restart
     if (file.found("historyParticle"))
     {
-        const labelList hp(file.get<labelList>("historyParticle"));
-        const labelList hq(file.get<labelList>("historyPartner"));
-        const boolList hw(file.get<boolList>("historyIsWall"));
-        const vectorField hs(file.get<vectorField>("historyStretch"));
+        const labelList hp(readList<labelList>(file, "historyParticle"));
+        const labelList hq(readList<labelList>(file, "historyPartner"));
+        const boolList hw(readList<boolList>(file, "historyIsWall"));
+        const vectorField hs(readList<vectorField>(file, "historyStretch"));
+        if (hq.size() != hp.size() || hw.size() != hp.size() || hs.size() != hp.size())
+        {
+            FatalIOErrorInFunction(file)
+                << "the contact history lists in " << path << " differ in length (historyParticle "
+                << hp.size() << ", historyPartner " << hq.size() << ", historyIsWall " << hw.size()
+                << ", historyStretch " << hs.size() << "): the file is truncated or corrupt" << nl
+                << restartHint(mesh_.time()).c_str() << exit(FatalIOError);
+        }
+        const labelHashSet present(id);
+        const label nWalls = label(system_->config().walls.size());
         std::vector<dem::ContactHistoryRecord> records(hp.size());
         forAll(hp, i)
         {
+            const bool partnerOk = hw[i] ? (hq[i] >= 0 && hq[i] < nWalls) : present.found(hq[i]);
+            if (!present.found(hp[i]) || !partnerOk || !finiteVector(hs[i]) || cmptMax(cmptMag(hs[i])) > 1)
+            {
+                FatalIOErrorInFunction(file)
+                    << "contact history entry " << i << " in " << path << ": particle " << hp[i]
+                    << ", partner " << hq[i] << (hw[i] ? " (a wall)" : "") << ", stretch " << hs[i]
+                    << "; valid: a particle id of the file, a partner particle id of the file or"
+                    << " a wall index in [0, " << nWalls << "), a finite stretch below 1 m" << nl
+                    << restartHint(mesh_.time()).c_str() << exit(FatalIOError);
+            }
             records[i] = {hp[i], hq[i], bool(hw[i]), {hs[i].x(), hs[i].y(), hs[i].z()}};
         }
         // Parallel: contacts between processors need the ghosts
@@ -189,8 +308,18 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
                 spinFromFoam(torque[i], state.torque[i]);
             }
             forAll(reference, i) state.referencePosition[i] = toDem(reference[i]);
-            state.forcesValid = file.get<bool>("forcesValid");
-            state.time = file.get<scalar>("demTime");
+            for (label i = 0; i < n; ++i)
+            {
+                if (!finiteVector(force[i]) || !finiteVector(torque[i]))
+                {
+                    FatalIOErrorInFunction(file)
+                        << "particle id " << id[i] << " in " << path << " has force " << force[i]
+                        << ", torque " << torque[i] << ": not finite" << nl
+                        << restartHint(mesh_.time()).c_str() << exit(FatalIOError);
+                }
+            }
+            state.forcesValid = pf.onOff("forcesValid", false, "the forces belong to the positions");
+            state.time = pf.requiredNumber("demTime", {0, GREAT, false, false}, "DEM time, s");
             state.contacts = records;
             system_->importState(state);
         }
@@ -198,6 +327,93 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
         {
             system_->importContactHistory(records);
         }
+    }
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkGravity(const uniformDimensionedVectorField& g) const
+{
+    const vector& v = g.value();
+    if (!finiteVector(v) || cmptMax(cmptMag(v)) > 1e3)
+    {
+        FatalErrorInFunction
+            << "gravity g = " << v << " in " << g.objectPath() << " is out of range: valid"
+            << " finite components, each within 1000 m/s2" << exit(FatalError);
+    }
+    if (Dim == 2 && v.z() != 0)
+    {
+        FatalErrorInFunction
+            << "gravity g = " << v << " in " << g.objectPath() << " has a component "
+            << v.z() << " m/s2 along z, the empty direction of this 2D mesh: the grains"
+            << " move in the x-y plane only and that component would be dropped." << nl
+            << "    Give g in the plane of the mesh (e.g. (0 -9.81 0)), or use a 3D mesh"
+            << exit(FatalError);
+    }
+}
+
+
+template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkWallOverlaps() const
+{
+    // Every grain against every wall (once, at start or restart): a grain
+    // inside a wall would be flung out at the first step, one wider than
+    // the gap would run clipped. The contact law allows overlapTolerance.
+    const fileName file(mesh_.time().globalPath()/mesh_.time().timeName()/"particles");
+    const auto& walls = system_->config().walls;
+    if (walls.empty()) return;
+    const auto& x = system_->positions();
+    const auto& r = system_->radii();
+    const auto& ids = system_->ids();
+    label nBad = 0;
+    for (std::size_t i = 0; i < system_->size(); ++i)
+    {
+        // the deepest wall, and the deepest of those on the other side
+        scalar d1 = GREAT, d2 = GREAT;
+        DemVec n1 = DemVec::Zero();
+        for (const auto& w : walls)
+        {
+            const DemVec dx = x[i] - dem::closestPoint(w, x[i]);
+            if (dx.norm() < min(d1, r[i]))
+            {
+                d1 = dx.norm();
+                n1 = dx;
+            }
+        }
+        for (const auto& w : walls)
+        {
+            const DemVec dx = x[i] - dem::closestPoint(w, x[i]);
+            if (dx.dot(n1) < 0 && dx.norm() < min(d2, r[i])) d2 = dx.norm();
+        }
+        if (d1 == GREAT) continue;
+        const scalar overlap = r[i] - d1;
+        if (d2 < GREAT && d1 + d2 < 2*r[i]*(1 - overlapTolerance_))
+        {
+            FatalErrorInFunction
+                << "particle id " << ids[i] << " in " << file << " at " << toFoamPoint(x[i])
+                << " has diameter " << 2*r[i] << " m, wider than the gap between the walls"
+                << " there (" << d1 + d2 << " m): no grain may be wider than the channel." << nl
+                << "    Seed smaller grains (seedParticles, system/seedParticlesDict) or widen"
+                << " the channel (system/blockMeshDict)" << exit(FatalError);
+        }
+        if (overlap > overlapTolerance_*r[i])
+        {
+            if (nBad++ < 5)
+            {
+                SeriousErrorInFunction
+                    << "particle id " << ids[i] << " at " << toFoamPoint(x[i]) << " (radius "
+                    << r[i] << " m) overlaps a wall by " << overlap << " m (" << overlap/r[i]
+                    << " of its radius)" << endl;
+            }
+        }
+    }
+    if (nBad)
+    {
+        FatalErrorInFunction
+            << nBad << " particles in " << file << " overlap a wall by more than overlapTolerance "
+            << overlapTolerance_ << " of their radius (constant/demProperties, valid [0, 1])." << nl
+            << "    Move them inside the channel, or seed again (seedParticles: wallGap keeps"
+            << " grains off the walls)" << exit(FatalError);
     }
 }
 
@@ -302,6 +518,14 @@ Foam::slurry::demCloudImpl<Dim>::findOverlaps
                 {
                     if (cfg.periodic[k]) d[k] -= L[k]*std::round(d[k]/L[k]);
                 }
+                if (d.norm() <= 1e-9*(r[i] + r[j]))
+                {
+                    if (!result.coincident++)
+                    {
+                        result.coincidentA = min(ids[i], ids[j]);
+                        result.coincidentB = max(ids[i], ids[j]);
+                    }
+                }
                 const scalar overlap = r[i] + r[j] - d.norm();
                 const scalar relative = overlap/min(r[i], r[j]);
                 if (relative > tolerance)
@@ -330,6 +554,15 @@ void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>
 {
     const fileName file(mesh_.time().globalPath()/mesh_.time().timeName()/"particles");
     const overlapSummary start(findOverlaps(*system_, overlapTolerance_));
+    if (start.coincident)
+    {
+        FatalErrorInFunction
+            << start.coincident << " pairs of particles in " << file << " sit at one point,"
+            << " e.g. particle ids " << start.coincidentA << " and " << start.coincidentB
+            << ": two grains at one point have no contact direction, not even relaxOverlaps"
+            << " can push them apart." << nl << "    Remove one of each pair or seed again"
+            << " (seedParticles)" << exit(FatalError);
+    }
     if (!start.count) return;
     if (!relaxOverlaps_)
     {

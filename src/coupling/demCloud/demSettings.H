@@ -5,7 +5,9 @@
 Description
     Reading settings with defaults and range checks: every error names the
     file, the keyword and the valid range; unknown keywords (typos) are
-    refused with the list of valid ones.
+    refused with the list of valid ones. Forwarders to checkedDict
+    (checkedDict/checkedDict.H), which new code uses directly: it also
+    builds the list of valid keywords from the reads themselves.
 
 \*---------------------------------------------------------------------------*/
 

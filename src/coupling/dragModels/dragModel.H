@@ -44,6 +44,12 @@ public:
     //- Select from couplingProperties (keyword dragModel, default ErgunWenYu)
     static autoPtr<dragModel> New(const dictionary& couplingDict);
 
+    //- The models of the run-time selection table
+    static wordList modelNames()
+    {
+        return dictionaryConstructorTablePtr_->sortedToc();
+    }
+
     //- Drag coefficient K [kg/s] of a sphere of diameter d at fluid
     //  fraction eps and interstitial slip speed |U|
     virtual scalar K

@@ -10,6 +10,7 @@ Description
 
 #include "dragModel.H"
 #include "addToRunTimeSelectionTable.H"
+#include "checkedDict.H"
 #include "slurryDem/closures/Drag.hpp"
 
 namespace Foam
@@ -25,7 +26,10 @@ class ErgunWenYu : public dragModel
 {
 public:
     TypeName("ErgunWenYu");
-    explicit ErgunWenYu(const dictionary&) {}
+    explicit ErgunWenYu(const dictionary& coeffs)
+    {
+        checkedDict(coeffs).checkUnknown(" (ErgunWenYu has no coefficients)");
+    }
     scalar K(scalar eps, scalar slip, scalar d, scalar rho, scalar mu) const
     {
         return dem::closures::ergunWenYuK(eps, slip, d, rho, mu);
@@ -37,7 +41,10 @@ class DiFelice : public dragModel
 {
 public:
     TypeName("DiFelice");
-    explicit DiFelice(const dictionary&) {}
+    explicit DiFelice(const dictionary& coeffs)
+    {
+        checkedDict(coeffs).checkUnknown(" (DiFelice has no coefficients)");
+    }
     scalar K(scalar eps, scalar slip, scalar d, scalar rho, scalar mu) const
     {
         return dem::closures::diFeliceK(eps, slip, d, rho, mu);
@@ -70,5 +77,8 @@ Foam::slurry::dragModel::New(const dictionary& couplingDict)
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
-    return cstrIter()(couplingDict.optionalSubDict(modelType + "Coeffs"));
+    // The coefficients only (an empty dictionary when none are given)
+    dictionary coeffs(couplingDict.subOrEmptyDict(modelType + "Coeffs"));
+    coeffs.name() = couplingDict.name() + "." + modelType + "Coeffs";
+    return cstrIter()(coeffs);
 }

@@ -63,6 +63,12 @@ public:
         const dictionary& couplingDict, const fvMesh& mesh
     );
 
+    //- The models of the run-time selection table
+    static wordList modelNames()
+    {
+        return dictionaryConstructorTablePtr_->sortedToc();
+    }
+
     //- Solid volume [m3] per cell of spheres with these centres, radii
     //  and centre cells (search: for locating sample points)
     virtual void solidVolume

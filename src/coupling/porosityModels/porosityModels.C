@@ -10,6 +10,7 @@ Description
 #include "porosityModel.H"
 #include "sphereCellSplit.H"
 #include "addToRunTimeSelectionTable.H"
+#include "checkedDict.H"
 #include "volFields.H"
 #include "fvcLaplacian.H"
 #include "zeroGradientFvPatchFields.H"
@@ -34,7 +35,12 @@ class centreCell : public porosityModel
 {
 public:
     TypeName("centreCell");
-    centreCell(const dictionary&, const fvMesh& mesh) : porosityModel(mesh) {}
+    centreCell(const dictionary& coeffs, const fvMesh& mesh)
+    :
+        porosityModel(mesh)
+    {
+        checkedDict(coeffs).checkUnknown(" (centreCell has no coefficients)");
+    }
 
     void solidVolume
     (
@@ -126,7 +132,7 @@ class divided : public porosityModel
 public:
     TypeName("divided");
 
-    divided(const dictionary&, const fvMesh& mesh)
+    divided(const dictionary& coeffs, const fvMesh& mesh, bool checkCoeffs = true)
     :
         porosityModel(mesh),
         exact_(mesh),
@@ -134,7 +140,12 @@ public:
         twoD_(mesh.nSolutionD() == 2),
         emptyDir_(twoD_ ? findMin(mesh.geometricD()) : 0),
         warned_(false)
-    {}
+    {
+        if (checkCoeffs)
+        {
+            checkedDict(coeffs).checkUnknown(" (divided has no coefficients)");
+        }
+    }
 
     void solidVolume
     (
@@ -245,16 +256,18 @@ public:
 
     diffusion(const dictionary& dict, const fvMesh& mesh)
     :
-        divided(dict, mesh),
-        bandwidth_(dict.getOrDefault<scalar>("bandwidth", 2)),
+        divided(dict, mesh, false),
+        bandwidth_(readBandwidth(dict)),
         dtStable_(stableStep())
+    {}
+
+    static scalar readBandwidth(const dictionary& coeffs)
     {
-        if (bandwidth_ <= 0)
-        {
-            FatalIOErrorInFunction(dict)
-                << "bandwidth " << bandwidth_ << " must be > 0 (smoothing"
-                << " length in particle diameters)" << exit(FatalIOError);
-        }
+        checkedDict c(coeffs);
+        const scalar b = c.number("bandwidth", 2, {0, 20, true, false},
+            "smoothing length in particle diameters");
+        c.checkUnknown();
+        return b;
     }
 
     void solidVolume
@@ -330,7 +343,10 @@ Foam::slurry::porosityModel::New
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
-    return cstrIter()(couplingDict.optionalSubDict(modelType + "Coeffs"), mesh);
+    // The coefficients only (an empty dictionary when none are given)
+    dictionary coeffs(couplingDict.subOrEmptyDict(modelType + "Coeffs"));
+    coeffs.name() = couplingDict.name() + "." + modelType + "Coeffs";
+    return cstrIter()(coeffs, mesh);
 }
 
 

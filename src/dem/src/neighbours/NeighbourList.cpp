@@ -15,6 +15,20 @@ void NeighbourList<Dim>::bin(const std::vector<Vec<Dim>>& positions, const Perio
                              double reach)
 {
     const std::size_t n = positions.size();
+    if (!(reach > 0.0)) {
+        // Particles have radii > 0: a reach of 0 is only legal for an empty
+        // system (a channel without grains, the last grain gone), binned
+        // into cells of unit size (a reach of 0 would divide by zero).
+        if (n > 0)
+            throw std::invalid_argument("NeighbourList: interaction reach " +
+                                        std::to_string(reach) + " with " + std::to_string(n) +
+                                        " particles; valid: > 0");
+        reach = 1.0;
+        if (box.hasBounds())
+            for (int a = 0; a < Dim; ++a)
+                if (box.upper[a] - box.lower[a] > 0.0)
+                    reach = std::min(reach, 0.5 * (box.upper[a] - box.lower[a]));
+    }
     Vec<Dim> lower, upper;
     if (box.hasBounds()) {
         lower = box.lower;

@@ -94,7 +94,9 @@ inline constexpr std::array<ContactParameter, 13> contactParameters{{
                   "h_min grows to the elastohydrodynamic film thickness when thicker"),
     schema::real("maximumImpactSpeed", 1.0, 0.0, true, 1.0e4, false, "m/s",
                  "largest relative normal speed the Hertz time-step guard allows for"),
-    schema::real("apparentRadiusRatio", 1.0, 1.0, false, 100.0, false, "",
+    // 1.05: lubrication (on by default) acts within 5% of a radius, as
+    // in the tutorials
+    schema::real("apparentRadiusRatio", 1.05, 1.0, false, 100.0, false, "",
                  "lubrication reach: apparent radius / radius (1: none)", false),
 }};
 

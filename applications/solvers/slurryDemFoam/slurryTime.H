@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::slurry::slurryTime
+
+Description
+    OpenFOAM's Time with two changes for slurryDemFoam:
+
+    - purgeWrite removes the oldest time only after the new one is complete,
+      particles included (purgeComplete(), called after the particles are
+      written). OpenFOAM's own purge runs inside runTime.write(), before the
+      particles are written: a run killed then lost every complete time.
+    - the time controls of system/controlDict are range-checked when read
+      (writeInterval > 0, an integer for writeControl timeStep; deltaT > 0;
+      endTime not before startTime; purgeWrite a non-negative integer),
+      where OpenFOAM would run to the end writing nothing, or exit at once.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slurryTime_H
+#define slurryTime_H
+
+#include "Time.H"
+#include "FIFOStack.H"
+#include "checkedDict.H"
+
+namespace Foam
+{
+namespace slurry
+{
+
+class slurryTime
+:
+    public Time
+{
+    //- Complete times to keep (purgeWrite), 0: all
+    label keep_;
+
+    //- Complete write times, oldest first
+    FIFOStack<word> complete_;
+
+    void checkControls()
+    {
+        checkDuplicates(controlDict().name());
+        checkedDict c(controlDict());
+        const word writeCtrl(controlDict().getOrDefault<word>("writeControl", "timeStep"));
+        if (writeCtrl == "timeStep")
+        {
+            c.integer("writeInterval", 1, 1, labelMax, "write every N time steps (writeControl timeStep)");
+        }
+        else
+        {
+            c.number("writeInterval", 1, {0, GREAT, true, false}, "the interval between writes");
+        }
+        c.integer("purgeWrite", 0, 0, labelMax, "complete times kept; 0 keeps all");
+        c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
+        const scalar end = c.number("endTime", GREAT, {-GREAT, GREAT, false, false});
+        if (controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime" && end < startTime_)
+        {
+            FatalIOErrorInFunction(controlDict())
+                << "keyword endTime = " << end << " in " << controlDict().name()
+                << " is before the start time " << startTime_ << ": the run would end"
+                << " at once; valid endTime >= " << startTime_ << exit(FatalIOError);
+        }
+    }
+
+    void takePurge()
+    {
+        keep_ = purgeWrite_;
+        purgeWrite_ = 0;
+    }
+
+
+protected:
+
+    virtual void readDict()
+    {
+        Time::readDict();
+        checkControls();
+        takePurge();
+    }
+
+
+public:
+
+    slurryTime(const word& ctrlDictName, const argList& args)
+    :
+        Time(ctrlDictName, args),
+        keep_(0)
+    {
+        checkControls();
+        takePurge();
+    }
+
+    //- After a write time is complete (fluid fields and particles):
+    //  remove the oldest complete times beyond purgeWrite
+    void purgeComplete()
+    {
+        if (!writeTime() || !keep_) return;
+        // parallel: every processor's fields and the master's particles
+        // are written before anything is removed
+        returnReduce(true, andOp<bool>());
+        if (complete_.empty() || complete_.top() != timeName())
+        {
+            complete_.push(timeName());
+        }
+        while (complete_.size() > keep_)
+        {
+            const word old(complete_.pop());
+            rmDir(objectRegistry::path(old));
+            if (Pstream::parRun() && Pstream::master())
+            {
+                rmDir(globalPath()/old);
+            }
+        }
+    }
+};
+
+} // End namespace slurry
+} // End namespace Foam
+
+#endif
