@@ -24,6 +24,8 @@ Description
 
 #include "Time.H"
 #include "FIFOStack.H"
+#include "IFstream.H"
+#include "argList.H"
 #include "checkedDict.H"
 
 namespace Foam
@@ -41,11 +43,13 @@ class slurryTime
     //- Complete write times, oldest first
     FIFOStack<word> complete_;
 
-    void checkControls()
+    //- The intervals and counts of a controlDict (also before Time reads
+    //  it: writeInterval 0 divides by zero in Time's constructor)
+    static void checkIntervals(const dictionary& dict)
     {
-        checkDuplicates(controlDict().name());
-        checkedDict c(controlDict());
-        const word writeCtrl(controlDict().getOrDefault<word>("writeControl", "timeStep"));
+        checkDuplicates(dict.name());
+        checkedDict c(dict);
+        const word writeCtrl(dict.getOrDefault<word>("writeControl", "timeStep"));
         if (writeCtrl == "timeStep")
         {
             c.integer("writeInterval", 1, 1, labelMax, "write every N time steps (writeControl timeStep)");
@@ -56,6 +60,25 @@ class slurryTime
         }
         c.integer("purgeWrite", 0, 0, labelMax, "complete times kept; 0 keeps all");
         c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
+    }
+
+    static const word& checkFirst(const word& ctrlDictName, const argList& args)
+    {
+        const fileName file(args.rootPath()/args.globalCaseName()/"system"/ctrlDictName);
+        if (isFile(file))
+        {
+            IFstream is(file);
+            dictionary dict(is);
+            dict.name() = file;
+            checkIntervals(dict);
+        }
+        return ctrlDictName;
+    }
+
+    void checkControls()
+    {
+        checkIntervals(controlDict());
+        checkedDict c(controlDict());
         const scalar end = c.number("endTime", GREAT, {-GREAT, GREAT, false, false});
         if (controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime" && end < startTime_)
         {
@@ -87,7 +110,7 @@ public:
 
     slurryTime(const word& ctrlDictName, const argList& args)
     :
-        Time(ctrlDictName, args),
+        Time(checkFirst(ctrlDictName, args), args),
         keep_(0)
     {
         checkControls();
