@@ -47,7 +47,7 @@ const Foam::wordList channelStatsKeywords
 ({
     "direction", "window", "section", "averagingWindow", "steadyTolerance",
     "startupTime", "referenceTime", "clogFraction", "clogDuration",
-    "stopAtClog", "nBins"
+    "stopAtClog", "stopAtSteady", "progress", "nBins"
 });
 
 bool withinTolerance(const Foam::scalar a, const Foam::scalar b, const Foam::scalar tol)
@@ -310,6 +310,8 @@ Foam::functionObjects::channelStats::channelStats
     clogFraction_(0.1),
     clogDuration_(0),
     stopAtClog_(false),
+    stopAtSteady_(false),
+    progress_(false),
     nBins_(20),
     sMin_(0), sMax_(0), windowVolume_(0), windowArea_(0), twoD_(false),
     crossings_(0), crossedVolume_(0),
@@ -319,6 +321,8 @@ Foam::functionObjects::channelStats::channelStats
     areaFraction_(0),
     steadyStart_(0), steadySumDt_(0), steadySumSand_(0), steadySumFluid_(0),
     nSteadyWindows_(0), prevSand_(0), prevFluid_(0), steadyFound_(false),
+    lastDiff_(-1), prevDiff_(-1),
+    startClock_(runTime.elapsedClockTime()), startSimTime_(runTime.value()),
     refVolume_(0), refSandSum_(0), refDt_(0), referenceDone_(false),
     referenceFlux_(0), referenceSand_(0), clogFound_(false)
 {
@@ -366,6 +370,8 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
     clogFraction_ = checkedScalar(dict, "clogFraction", 0.1, 0, 1);
     clogDuration_ = checkedScalar(dict, "clogDuration", 0.1*span, 0, GREAT);
     stopAtClog_ = dict.getOrDefault<Switch>("stopAtClog", false);
+    stopAtSteady_ = dict.getOrDefault<Switch>("stopAtSteady", false);
+    progress_ = dict.getOrDefault<Switch>("progress", false);
     nBins_ = label(checkedScalar(dict, "nBins", 20, 1, 1e6));
 
     if (averagingWindow_ <= 0 || referenceTime_ <= 0 || clogDuration_ <= 0)
@@ -383,7 +389,8 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
         << steadyTolerance_ << "), clog below " << clogFraction_
         << " of the reference flux (" << startupTime_ << " to "
         << startupTime_ + referenceTime_ << " s) for " << clogDuration_
-        << " s" << (stopAtClog_ ? ", stop at clog" : "") << nl << endl;
+        << " s" << (stopAtClog_ ? ", stop at clog" : "")
+        << (stopAtSteady_ ? ", stop at steady state" : "") << nl << endl;
     return true;
 }
 
@@ -497,7 +504,54 @@ bool Foam::functionObjects::channelStats::write()
             << " N " << nWindow_ << " cv " << cv_ << " sand flux "
             << volumeFlux << " m3/s" << nl << endl;
     }
+    if (progress_) reportProgress(t);
     return true;
+}
+
+
+void Foam::functionObjects::channelStats::reportProgress(const scalar t) const
+{
+    const scalar endTime = time_.endTime().value();
+    const scalar wall = time_.elapsedClockTime() - startClock_;
+    const scalar simulated = t - startSimTime_;
+    const scalar wallPerSim = simulated > 0 ? wall/simulated : 0;
+
+    // Simulated time still needed: to endTime, or, once two window
+    // differences shrink, the windows a geometric decrease still needs
+    scalar simLeft = endTime - t;
+    bool extrapolated = false;
+    if
+    (
+        !steadyFound_ && lastDiff_ > steadyTolerance_ && prevDiff_ > lastDiff_
+    )
+    {
+        const scalar windows = std::ceil
+        (
+            std::log(steadyTolerance_/lastDiff_)/std::log(lastDiff_/prevDiff_)
+        );
+        const scalar nextClose = steadyStart_ + averagingWindow_;
+        const scalar toSteady = nextClose - t + (windows - 1)*averagingWindow_;
+        extrapolated = toSteady < simLeft;
+        simLeft = min(simLeft, toSteady);
+    }
+
+    OStringStream line;
+    line<< type() << ' ' << name() << " progress: t = " << t << " s of "
+        << endTime << ", last window difference ";
+    if (lastDiff_ < 0)
+    {
+        line<< "- (first comparison at t = "
+            << (nSteadyWindows_ ? steadyStart_ : startupTime_)
+             + (nSteadyWindows_ ? 1 : 2)*averagingWindow_ << " s)";
+    }
+    else
+    {
+        line<< 100*lastDiff_ << " % (tolerance " << 100*steadyTolerance_ << " %)";
+    }
+    line<< ", wall " << label(wall + 0.5) << " s, est. left "
+        << label(max(simLeft, scalar(0))*wallPerSim + 0.5) << " s"
+        << (extrapolated ? " (to the steady state, extrapolated)" : " (to endTime)");
+    Info<< line.str().c_str() << endl;
 }
 
 
@@ -520,6 +574,16 @@ void Foam::functionObjects::channelStats::detectSteady
     const scalar sand = steadySumSand_/steadySumDt_;
     const scalar fluid = steadySumFluid_/steadySumDt_;
     ++nSteadyWindows_;
+    if (nSteadyWindows_ >= 2)
+    {
+        auto relDiff = [](const scalar a, const scalar b)
+        {
+            const scalar m = max(mag(a), mag(b));
+            return m > VSMALL ? mag(a - b)/m : scalar(0);
+        };
+        prevDiff_ = lastDiff_;
+        lastDiff_ = max(relDiff(sand, prevSand_), relDiff(fluid, prevFluid_));
+    }
     if
     (
         nSteadyWindows_ >= 2

@@ -42,7 +42,14 @@ Description
     densest cell of the window and the stretch of the channel where the
     mean particle velocity (nBins bins along direction) is below
     clogFraction times its reference; written to clog.dat; stopAtClog ends
-    the run (writing the fields).
+    the run (writing the fields), as stopAtSteady does at the steady state.
+
+    progress (default false): every write a log line "channelStats <name>
+    progress:" with the time, the steady-state test's latest relative window
+    difference (the larger of sand and fluid) and the estimated wall time
+    left (the windows still needed if the difference keeps shrinking as
+    between the last two windows, at the run's wall time per simulated
+    second so far; at most to endTime).
 
 Usage
     \verbatim
@@ -62,6 +69,8 @@ Usage
         clogFraction    0.1;
         clogDuration    0.02;           // [s]
         stopAtClog      false;
+        stopAtSteady    false;
+        progress        false;
         nBins           20;
     }
     \endverbatim
@@ -108,6 +117,8 @@ class channelStats
         scalar clogFraction_;
         scalar clogDuration_;
         Switch stopAtClog_;
+        Switch stopAtSteady_;
+        Switch progress_;
         label nBins_;
 
     // Geometry (from the mesh)
@@ -137,6 +148,11 @@ class channelStats
         label nSteadyWindows_;
         scalar prevSand_, prevFluid_;
         bool steadyFound_;
+        //- Relative difference of the last two windows (larger of sand and
+        //  fluid) and of the two before; negative: not yet compared
+        scalar lastDiff_, prevDiff_;
+        //- Wall clock and simulated time at construction (progress)
+        scalar startClock_, startSimTime_;
 
         //- Clog: reference flux and velocity, recent (time, volume)
         scalar refVolume_, refSandSum_, refDt_;
@@ -185,6 +201,9 @@ class channelStats
 
         //- Densest cell of the window: solid fraction and centre
         Tuple2<scalar, point> densestWindowCell() const;
+
+        //- The progress line (progress true)
+        void reportProgress(const scalar t) const;
 
         //- Time-stamped extra file with one report line
         void writeReport(const word& fileName, const string& line) const;
