@@ -110,6 +110,7 @@ slurry_case_test(channelStats_bad_keyword        channelStats/badKeyword -k typo
 slurry_case_test(channelStats_bad_window_keyword channelStats/badKeyword -k window)
 slurry_case_test(channelStats_out_of_range       channelStats/badKeyword -k range)
 slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outside)
+slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
 
 # Bad input: non-zero exit, message naming file, keyword and valid range, no time written
 foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZero densityNegative

@@ -609,6 +609,12 @@ void Foam::functionObjects::channelStats::detectSteady
             "# " + line.str() + "\n# time\tsand\tfluid\tratio\taveragingWindow\ttolerance\n"
           + row.str()
         );
+        if (stopAtSteady_)
+        {
+            Info<< type() << ' ' << name()
+                << ": stopAtSteady: writing and ending the run" << nl << endl;
+            const_cast<Time&>(time_).writeAndEnd();
+        }
     }
     prevSand_ = sand;
     prevFluid_ = fluid;
