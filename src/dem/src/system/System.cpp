@@ -318,6 +318,15 @@ void System<Dim>::prepareDragKicks(double dt)
 }
 
 template <int Dim>
+void System<Dim>::prepareBodyForces()
+{
+    // The expression of bodyForce, evaluated once: bitwise the same forces
+    const std::size_t n = size(); // ghosts are not integrated
+    bodyForces_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) bodyForces_[i] = bodyForce(i);
+}
+
+template <int Dim>
 double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces)
 {
     // One pass per step over the particles (memory traffic dominates
@@ -330,8 +339,9 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     // Settings in locals: stores into the particle arrays could alias the
     // members and would force reloads every iteration.
     const bool rotation = config_.rotation;
-    const Vector gravity = config_.gravity;
-    const double fluidDensity = config_.buoyancy ? config_.fluidDensity : 0.0;
+    if (resetForces && bodyForces_.size() != n)
+        throw std::logic_error("kickDrift: body forces not prepared for this step");
+    const Vector* bodyForceOf = bodyForces_.data();
     const Vector* reference = neighbours_.referencePosition.data();
     // The relaxation factors of this kick length (prepareDragKicks)
     const DragKick& kick = kickTime == fullKick_.kickTime ? fullKick_ : halfKick_;
@@ -366,7 +376,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
             moved2 = std::max(moved2, moved.squaredNorm());
         }
         if (resetForces) {
-            p.force[i] = apparentWeight<Dim>(inverseMass, p.radius[i], fluidDensity, gravity);
+            p.force[i] = bodyForceOf[i];
             p.torque[i] = SpinTraits<Dim>::zero();
         }
     }
@@ -412,6 +422,7 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     } else if (!listValid_)
         rebuild();
     if (particles_.hasFluidForces()) prepareDragKicks(dt);
+    prepareBodyForces();
     if (!forcesValid_) {
         computeForces(0.0); // evaluate only: the history must not advance
         forcesValid_ = true;
@@ -434,6 +445,7 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
             rebuild();
         // re-sorted (and, distributed, particles arrived with their drag)
         if (rebuildNow && particles_.hasFluidForces()) prepareDragKicks(dt);
+        if (rebuildNow) prepareBodyForces();
         addContactForces(dt);
         time_ += dt;
         if (s + 1 < nSubsteps)

@@ -180,6 +180,9 @@ private:
         std::vector<double> relaxedOverRate;
     };
     DragKick fullKick_, halfKick_;
+    // Body force per particle (current order), once per advance and
+    // re-sort: the forces' reset every substep copies it
+    std::vector<Vector> bodyForces_;
 
     double skin() const;
     const std::vector<double>& reachRadius() const;
@@ -193,6 +196,8 @@ private:
     double kickDrift(double kickTime, double driftTime, bool resetForces);
     // The drag kick factors of substep dt (kicks of dt and dt/2).
     void prepareDragKicks(double dt);
+    // bodyForces_ for the current particles and order
+    void prepareBodyForces();
     void ensureFluidArrays();
     void eraseMarked(const std::vector<char>& remove);
     // Appends an owned particle (before the ghosts, if any)
