@@ -112,7 +112,8 @@ void Foam::slurry::particleBoundaryModels::recycleOutflow::inject
         Pstream::listCombineGather(holder, minEqOp<label>());
         Pstream::listCombineScatter(holder);
     }
-    boolList injected(waiting_.size(), false);
+    // (max: the size is never negative, but GCC cannot see it and warns)
+    boolList injected(max(label(0), waiting_.size()), false);
     DynamicList<waitingParticle> still;
     forAll(waiting_, k)
     {
