@@ -448,6 +448,25 @@ public:
     }
 };
 
+//- The <modelType>Coeffs sub-dictionary of a run-time selected model (an
+//  empty one, so named, when not given); an entry of that name that is not
+//  a dictionary stops
+inline dictionary modelCoeffs(const dictionary& parent, const word& modelType)
+{
+    const word key(modelType + "Coeffs");
+    if (parent.found(key) && !parent.isDict(key))
+    {
+        FatalIOErrorInFunction(parent)
+            << "keyword " << key << " in " << parent.name()
+            << " is not a sub-dictionary; give " << key << " { ... }"
+            << exit(FatalIOError);
+    }
+    dictionary coeffs(parent.subOrEmptyDict(key));
+    coeffs.name() = parent.name() + "." + key;
+    return coeffs;
+}
+
+
 } // End namespace slurry
 } // End namespace Foam
 

@@ -78,14 +78,6 @@ Foam::slurry::dragModel::New(const dictionary& couplingDict)
             << exit(FatalIOError);
     }
     // The coefficients only (an empty dictionary when none are given)
-    if (couplingDict.found(modelType + "Coeffs") && !couplingDict.isDict(modelType + "Coeffs"))
-    {
-        FatalIOErrorInFunction(couplingDict)
-            << "keyword " << modelType << "Coeffs in " << couplingDict.name()
-            << " is not a sub-dictionary; give " << modelType << "Coeffs { ... }"
-            << exit(FatalIOError);
-    }
-    dictionary coeffs(couplingDict.subOrEmptyDict(modelType + "Coeffs"));
-    coeffs.name() = couplingDict.name() + "." + modelType + "Coeffs";
+    const dictionary coeffs(modelCoeffs(couplingDict, modelType));
     return cstrIter()(coeffs);
 }
