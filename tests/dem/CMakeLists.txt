@@ -17,6 +17,7 @@ add_executable(demUnitTests
     testDragClosures.cpp
     testWalls.cpp
     testDomainExchange.cpp
+    testFreeFlight.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest Threads::Threads)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

@@ -175,6 +175,7 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
         {ar.lower, ar.upper, ar.lowerOpen, ar.upperOpen}, "lubrication reach R_I/R_T, 1 for none");
     config.rotation = d.onOff("rotation", true);
     config.skin = d.number("skin", 0, {0, 1, false, false}, "neighbour-list skin, m; 0 for automatic");
+    config.exactFreeFlight = d.onOff("exactFreeFlight", false);
     overlapTolerance_ = d.number("overlapTolerance", 0.01, {0, 1, false, false},
         "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
     relaxOverlaps_ = d.onOff("relaxOverlaps", false);
@@ -891,6 +892,19 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
         << " recycled " << returnReduce(boundary_->nInjected(), sumOp<label>())
         << " waiting " << boundary_->nWaiting()
         << ", kinetic energy " << returnReduce(system_->kineticEnergy(), sumOp<scalar>()) << " J" << nl;
+    if (system_->config().exactFreeFlight)
+    {
+        // This step's share of grain substeps taken in closed form
+        const auto& flight = system_->freeFlightStatistics();
+        const scalar frozen = returnReduce(scalar(flight.frozenSubsteps), sumOp<scalar>());
+        const scalar all = returnReduce(scalar(flight.particleSubsteps), sumOp<scalar>());
+        Info<< "DEM: exact free flight for " << (all > 0 ? 100*frozen/all : 0)
+            << " % of the grain substeps, early releases "
+            << returnReduce(label(flight.earlyReleases), sumOp<label>()) << " (rebuild "
+            << returnReduce(label(flight.releasesForRebuild), sumOp<label>()) << ", at substep "
+            << returnReduce(flight.releasedAtSubstep, sumOp<scalar>()) << ")" << nl;
+        system_->resetFreeFlightStatistics();
+    }
     const string feedLine(boundary_->report());
     if (!feedLine.empty()) Info<< feedLine.c_str() << nl;
     if (explicitDrag_)

@@ -47,9 +47,10 @@ private:
         const Index* partner = list.pairPartner.data();
         auto* history = list.pairHistory.data();
 
+        const char* frozen = context.frozen;
         for (std::size_t i = 0; i < n; ++i) {
             const Index begin = list.pairStart[i], end = list.pairStart[i + 1];
-            if (begin == end) continue;
+            if (begin == end || (frozen && frozen[i])) continue;
             // Particle i's data in locals: the stores to particle j's force
             // could otherwise alias them and force reloads.
             const Vec<Dim> xi = x[i], vi = v[i];
@@ -110,8 +111,10 @@ private:
         Vec<Dim> usedPoint[remembered];
         int used = 0;
         Index previousParticle = NeighbourList<Dim>::invalidIndex;
+        const char* frozen = context.frozen;
         for (std::size_t k = 0; k < pairs; ++k) {
             const Index i = list.wallParticle[k];
+            if (frozen && frozen[i]) continue;
             if (i != previousParticle) {
                 used = 0;
                 previousParticle = i;

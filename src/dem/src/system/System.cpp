@@ -205,6 +205,7 @@ template <int Dim>
 double System<Dim>::skin() const
 {
     if (config_.skin > 0.0) return config_.skin;
+    if (flightSkin_ > 0.0) return flightSkin_;
     double largest = 0.0;
     for (double r : particles_.apparentRadius) largest = std::max(largest, r);
     return 0.25 * largest;
@@ -217,7 +218,7 @@ const std::vector<double>& System<Dim>::reachRadius() const
 }
 
 template <int Dim>
-void System<Dim>::rebuild()
+void System<Dim>::rebuild(bool sort)
 {
     Particles<Dim>& p = particles_;
     const std::size_t n = p.size();
@@ -233,7 +234,7 @@ void System<Dim>::rebuild()
 
     std::vector<Index> currentToNew(n);
     std::iota(currentToNew.begin(), currentToNew.end(), Index(0));
-    if (config_.sortParticles) {
+    if (config_.sortParticles && sort) {
         const std::vector<Index>& order = neighbours_.cellOrder();
         for (std::size_t k = 0; k < n; ++k) currentToNew[order[k]] = Index(k);
         p.forEachArray([&](auto& array) {
@@ -290,8 +291,13 @@ void System<Dim>::computeForces(double dt)
 template <int Dim>
 void System<Dim>::addContactForces(double dt)
 {
-    ForceContext<Dim> context{
-        particles_, neighbours_, config_.walls, box_, config_.contact.roughnessRatio, dt};
+    ForceContext<Dim> context{particles_,
+                              neighbours_,
+                              config_.walls,
+                              box_,
+                              config_.contact.roughnessRatio,
+                              dt,
+                              flight_.engaged ? flight_.frozen.data() : nullptr};
     kernel_->addContactForces(context);
 }
 
@@ -327,7 +333,7 @@ void System<Dim>::prepareBodyForces()
 }
 
 template <int Dim>
-double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces)
+double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces, double elapsed)
 {
     // One pass per step over the particles (memory traffic dominates
     // outside the contact loop): kick, drift, the skin check, and the
@@ -349,8 +355,16 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
         throw std::logic_error("kickDrift: drag kicks not prepared for this step");
     const double* relaxedOf = kick.relaxed.data();
     const double* relaxedOverRateOf = kick.relaxedOverRate.data();
+    // Frozen particles (exact free flight) are skipped; the others must
+    // stay within their displacement budget while some are frozen
+    const char* frozen = flight_.engaged ? flight_.frozen.data() : nullptr;
+    const Vector* start = flight_.start.data();
+    const Vector* startVelocity = flight_.startVelocity.data();
+    const double* budget = flight_.budget.data();
+    bool exceeded = false;
     double moved2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (frozen && frozen[i]) continue;
         const double inverseMass = p.inverseMass[i];
         if (fluid && p.dragCoefficient[i] > 0.0) {
             // Exact solution of dv/dt = a + rate (u_f - v) over the kick,
@@ -374,12 +388,17 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
             Vector moved = p.position[i] - reference[i];
             if (periodic) moved = box_.minimumImage(moved);
             moved2 = std::max(moved2, moved.squaredNorm());
+            if (frozen) {
+                const Vector deviation = p.position[i] - start[i] - startVelocity[i] * elapsed;
+                exceeded = exceeded || deviation.squaredNorm() > budget[i];
+            }
         }
         if (resetForces) {
             p.force[i] = bodyForceOf[i];
             p.torque[i] = SpinTraits<Dim>::zero();
         }
     }
+    if (frozen) flight_.budgetExceeded = flight_.budgetExceeded || exceeded;
     return moved2;
 }
 
@@ -412,6 +431,14 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (dt > limit.criticalStep) throw UnstableTimeStep(dt, limit);
     if (particles_.hasFluidForces())
         std::fill(particles_.dragImpulse.begin(), particles_.dragImpulse.end(), Vector::Zero());
+    // Exact free flight: the list is rebuilt at every advance (sized to
+    // the step's motion with an automatic skin), so it is a function of
+    // the state alone and a restarted run continues bitwise
+    const bool flight = config_.exactFreeFlight && particles_.hasFluidForces() && nSubsteps > 1;
+    if (flight) {
+        if (!exchange_) chooseFlightSkin(dtFluid);
+        listValid_ = false;
+    }
     if (exchange_) {
         // As one system: a change anywhere rebuilds (and re-evaluates) all
         if (exchange_->any(!listValid_))
@@ -427,16 +454,20 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
         computeForces(0.0); // evaluate only: the history must not advance
         forcesValid_ = true;
     }
+    if (flight) freezeIsolated(dtFluid, nSubsteps);
     // Velocity Verlet with the closing half kick of one step merged into
     // the opening half kick of the next; velocities are synchronised with
     // positions again when advance returns.
     const double rebuildDistance2 = 0.25 * skin() * skin();
-    double moved2 = kickDrift(0.5 * dt, dt, true);
+    double moved2 = kickDrift(0.5 * dt, dt, true, dt);
     for (int s = 0; s < nSubsteps; ++s) {
         // The rebuild re-sorts the body forces set by kickDrift with the rest.
         bool rebuildNow = moved2 > rebuildDistance2;
+        if (exchange_) rebuildNow = exchange_->any(rebuildNow);
+        // Positions are at (s + 1) dt, velocities at (s + 1/2) dt
+        if (flight_.engaged && (rebuildNow || flight_.budgetExceeded))
+            releaseFrozen((s + 1) * dt, (s + 0.5) * dt, s + 1);
         if (exchange_) {
-            rebuildNow = exchange_->any(rebuildNow);
             if (rebuildNow)
                 redistribute();
             else
@@ -449,9 +480,14 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
         addContactForces(dt);
         time_ += dt;
         if (s + 1 < nSubsteps)
-            moved2 = kickDrift(dt, dt, true);
+            moved2 = kickDrift(dt, dt, true, (s + 2) * dt);
         else
             kickDrift(0.5 * dt, 0.0, false);
+    }
+    if (flight_.engaged) releaseFrozen(dtFluid, dtFluid, nSubsteps);
+    if (flight) {
+        flightStatistics_.particleSubsteps += double(size()) * nSubsteps;
+        ++flightStatistics_.advances;
     }
     dragTime_ = dtFluid;
     for (Vector& x : particles_.position) box_.wrap(x);

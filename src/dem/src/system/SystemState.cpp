@@ -311,7 +311,15 @@ void System<Dim>::importState(const SystemState<Dim>& s)
         // Rebuild the list exactly as it was: from the positions it was
         // built at, in the same (already cell-sorted, so kept) order.
         p.position = s.referencePosition;
-        rebuild();
+        if (config_.exactFreeFlight && !(config_.skin > 0.0)) {
+            // Free flight rebuilds at every advance, from the current order:
+            // keep the exported order, and list with the largest skin it
+            // chooses, so every contact of the exported list is found
+            flightSkin_ = 0.0;
+            for (double r : p.apparentRadius) flightSkin_ = std::max(flightSkin_, r);
+            rebuild(false);
+        } else
+            rebuild();
         p.position = s.position;
         forcesValid_ = true;
     } else if (s.forcesValid && s.referencePosition.empty() && p.size() > 0) {

@@ -25,6 +25,9 @@ struct ForceContext
     const PeriodicBox<Dim>& box;
     double roughnessRatio; // lubrication gap floor / radius
     double dt;             // advances the tangential history (0: evaluate only)
+    // Owned particles in exact free flight (nullptr: none): their rows and
+    // wall pairs are skipped; they touch nothing within this step.
+    const char* frozen = nullptr;
 };
 
 template <int Dim>

@@ -127,6 +127,25 @@ public:
     // Bytes held by particle arrays and neighbour lists.
     std::size_t memoryBytes() const;
     std::size_t neighbourListBuilds() const { return builds_; }
+    // Exact free flight (SystemConfig::exactFreeFlight), summed since the
+    // last reset: particle substeps taken in closed form, all particle
+    // substeps, and advances whose frozen particles had to be released
+    // early (a neighbour left its displacement budget, or a rebuild).
+    struct FreeFlightStatistics
+    {
+        double frozenSubsteps = 0.0;
+        double particleSubsteps = 0.0;
+        std::size_t advances = 0;
+        std::size_t earlyReleases = 0;      // of which
+        std::size_t releasesForRebuild = 0; // the list had to be rebuilt
+        double releasedAtSubstep = 0.0;     // summed substep of the releases
+        double frozenShare() const
+        {
+            return particleSubsteps > 0.0 ? frozenSubsteps / particleSubsteps : 0.0;
+        }
+    };
+    const FreeFlightStatistics& freeFlightStatistics() const { return flightStatistics_; }
+    void resetFreeFlightStatistics() { flightStatistics_ = FreeFlightStatistics(); }
 
     // ---- restart -------------------------------------------------------
     SystemState<Dim> exportState() const;
@@ -184,16 +203,47 @@ private:
     // re-sort: the forces' reset every substep copies it
     std::vector<Vector> bodyForces_;
 
+    // Exact free flight within the current advance (FreeFlight.cpp)
+    struct Flight
+    {
+        bool engaged = false;              // some particles frozen now
+        std::vector<char> frozen;          // per particle (ghosts 0)
+        std::vector<Vector> start;         // positions at the start of the advance
+        std::vector<Vector> startVelocity; // and velocities
+        std::vector<double> budget;        // squared deviation an active particle
+                                           // may make from its straight path
+        bool budgetExceeded = false;
+        std::size_t frozenCount = 0;
+        int substeps = 0; // of the advance
+    };
+    Flight flight_;
+    FreeFlightStatistics flightStatistics_;
+    // The skin of the last automatic choice for free flight (0: none)
+    double flightSkin_ = 0.0;
+
+    // Upper bound of particle i's move over time t without contacts
+    double flightReach(std::size_t i, double t) const;
+    // Serial, automatic skin: sized to this step's motion
+    void chooseFlightSkin(double dtFluid);
+    // Marks the particles that cannot touch anything within dtFluid
+    void freezeIsolated(double dtFluid, int nSubsteps);
+    // Moves the frozen particles to their exact state (positions at
+    // positionTime, velocities at velocityTime after the advance's start)
+    // and makes them active again, counting the substeps they skipped.
+    void releaseFrozen(double positionTime, double velocityTime, int substepsSkipped);
+
     double skin() const;
     const std::vector<double>& reachRadius() const;
-    void rebuild();
+    // sort: re-sort the arrays in cell order (SystemConfig::sortParticles)
+    void rebuild(bool sort = true);
     Vector bodyForce(std::size_t i) const;
     // Body force, then contacts (dt advances the tangential history).
     void computeForces(double dt);
     void addContactForces(double dt);
-    // Kick by kickTime, drift by driftTime, optionally reset the forces to
-    // the body force; returns the largest squared move since the list build.
-    double kickDrift(double kickTime, double driftTime, bool resetForces);
+    // Kick by kickTime, drift by driftTime to `elapsed` after the advance's
+    // start, optionally reset the forces to the body force; returns the
+    // largest squared move since the list build.
+    double kickDrift(double kickTime, double driftTime, bool resetForces, double elapsed = 0.0);
     // The drag kick factors of substep dt (kicks of dt and dt/2).
     void prepareDragKicks(double dt);
     // bodyForces_ for the current particles and order

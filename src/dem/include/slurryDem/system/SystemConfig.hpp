@@ -40,6 +40,14 @@ struct SystemConfig
     // Integrate rotation (off: particles slide without rolling).
     bool rotation = true;
 
+    // Exact free flight: at every advance, particles that provably cannot
+    // reach a neighbour or a wall within the fluid step (closed-form reach
+    // bounds, FreeFlight.hpp) skip the substeps and move by the exact
+    // solution of drag and the held forces; the others take the substeps.
+    // Needs fluid forces (a dry System ignores it). With an automatic skin
+    // (skin <= 0) in a serial System the skin is sized to the step's motion.
+    bool exactFreeFlight = false;
+
     // Re-sort particle arrays in cell order at list rebuilds (locality).
     // Indices then change at rebuilds; ids never do.
     bool sortParticles = true;
