@@ -438,7 +438,8 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     if (flight) {
         if (!exchange_) chooseFlightSkin(dtFluid);
         listValid_ = false;
-    }
+    } else
+        flightSkin_ = 0.0; // the usual skin (after an import with free flight on)
     if (exchange_) {
         // As one system: a change anywhere rebuilds (and re-evaluates) all
         if (exchange_->any(!listValid_))
