@@ -35,8 +35,9 @@ Usage
         frontFraction   0.99;       // default 0.99, (0, 1]
     }
     \endverbatim
-    tutorials/channel2mmFeed/plotChannelProfile.py plots both files (x
-    against t coloured by cv, the front on top).
+    etc/tools/plotChannelFlow.py plots both files (x against t coloured by
+    cv and by the sand velocity, the front on top); channelFlowState, its
+    sibling, classifies the run (front, packs and clogs, flowing or not).
 
 SourceFiles
     channelProfile.C
@@ -48,6 +49,7 @@ SourceFiles
 
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
+#include "channelBins.H"
 
 namespace Foam
 {
@@ -59,19 +61,8 @@ class channelProfile
     public fvMeshFunctionObject,
     public writeFile
 {
-    // Settings
-
-        vector direction_;
-        label nBins_;
-        scalar frontFraction_;
-
-    // Geometry
-
-        //- The mesh's extent along direction
-        scalar sMin_;
-        scalar sMax_;
-        //- Volume of one bin [m3]
-        scalar binVolume_;
+    //- The bins along direction (direction, nBins, frontFraction)
+    slurry::channelBins bins_;
 
     //- sandVelocity.dat
     autoPtr<OFstream> velocityFile_;
