@@ -10,12 +10,10 @@
 # - the sand front at each write time: the x below which 99 % of the grains
 #   lie (robust to a stray grain ahead), with the count inside;
 # - the counts: every "DEM counts" line balanced, and at the end
-#   inside = at start + fed - left;
-# - from channelProfile (the front and the bins' cv and sand velocity every
-#   25 steps): when the front reached the outlet (within 2 bins), or where it
-#   stopped (it advanced less than a bin over the last 0.1 s); packs: runs
-#   of bins with cv >= 0.3 whose sand moves slower than 0.05 m/s, the first
-#   one's time, place and length, and those at the end.
+#   inside = at start + fed - left.
+# When the front reached the outlet or stopped, the packs and clogs and the
+# flow state are channelFlowState's (etc/tools/plotChannelFlow.py prints
+# its summary).
 # Exit code 1 when a count is not balanced or nothing was fed.
 import glob
 import math
@@ -41,62 +39,6 @@ def vectors(text, key):
         i += 1
     nums = [float(w) for w in re.findall(r"[-+0-9.eE]+", text[m.end():i - 1])]
     return [nums[k:k + 3] for k in range(0, len(nums), 3)]
-
-
-def profile(name):
-    """Bin centres and rows of postProcessing/channelProfile/0/<name>."""
-    centres, rows = [], []
-    for line in open(os.path.join("postProcessing", "channelProfile", "0", name)):
-        if line.startswith("# centres"):
-            centres = [float(w) for w in line.split()[2:]]
-        elif line.strip() and not line.startswith("#"):
-            rows.append([float(w) for w in line.split()])
-    return centres, rows
-
-
-def packs(centres, cv, vel, packCv=0.3, slow=0.05):
-    """Runs of bins with cv >= packCv and sand slower than slow: (from, to)."""
-    ds = centres[1] - centres[0]
-    found, start = [], None
-    for k, c in enumerate(centres + [None]):
-        dense = c is not None and cv[k] >= packCv and vel[k] < slow
-        if dense and start is None:
-            start = c - ds / 2
-        if not dense and start is not None:
-            found.append((start, centres[k - 1] + ds / 2))
-            start = None
-    return found
-
-
-def reportProfile():
-    centres, rows = profile("channelProfile.dat")
-    _, vrows = profile("sandVelocity.dat")
-    ds = centres[1] - centres[0]
-    L = centres[-1] + ds / 2
-    t = [r[0] for r in rows]
-    front = [r[1] for r in rows]
-    arrived = next((ti for ti, f in zip(t, front) if f >= L - 2 * ds), None)
-    if arrived is not None:
-        print("front: reached the outlet (within 2 bins of %g m) at t = %g s" % (L, arrived))
-    else:
-        recent = [f for ti, f in zip(t, front) if ti >= t[-1] - 0.1]
-        if t[-1] - t[0] >= 0.1 and max(recent) - min(recent) < ds:
-            print("front: stopped, the sand travelled %.4g m (within one bin since t = %g s)" % (front[-1], t[-1] - 0.1))
-        else:
-            print("front: at %.4g m at t = %g s, still moving" % (front[-1], t[-1]))
-    first = None
-    for r, v in zip(rows, vrows):
-        p = packs(centres, r[3:], v[1:])
-        if p and first is None:
-            first = (r[0], p[0])
-    if first:
-        print("packs (cv >= 0.3, sand slower than 0.05 m/s): first at t = %g s, x %.4g to %.4g m (%.3g m long)"
-              % (first[0], first[1][0], first[1][1], first[1][1] - first[1][0]))
-    else:
-        print("packs (cv >= 0.3, sand slower than 0.05 m/s): none by t = %g s" % t[-1])
-    end = packs(centres, rows[-1][3:], vrows[-1][1:])
-    if end:
-        print("packs at the end: " + ", ".join("x %.4g to %.4g m" % p for p in end))
 
 
 def main():
@@ -144,7 +86,6 @@ def main():
           " (set %.4g, ramp included)" % (fed, fed * grain, inflow, start, fed * grain / inflow if inflow else 0, cv))
     if feedLines:
         print("feed model, last step: " + feedLines[-1][len("DEM feed: "):])
-    reportProfile()
     ok = unbalanced == 0 and counts and inside == start_count + fed - left
     print("counts: %d steps checked, %d unbalanced; at the end %d inside = %d at the start + %d fed - %d left: %s"
           % (len(counts), unbalanced, inside, start_count, fed, left, "exact" if ok else "NOT BALANCED"))
