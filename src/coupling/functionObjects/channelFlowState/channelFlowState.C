@@ -10,6 +10,8 @@
 #include "addToRunTimeSelectionTable.H"
 #include "OFstream.H"
 
+#include <vector>
+
 namespace Foam
 {
 namespace functionObjects
@@ -176,7 +178,8 @@ void Foam::functionObjects::channelFlowState::trackPacks
 )
 {
     const List<labelPair> now(findPacks(p));
-    boolList matched(packs_.size(), false);
+    // (a List of the size: GCC 12 warns of a negative size it cannot rule out)
+    std::vector<bool> matched(packs_.size(), false);
     DynamicList<pack> next;
     for (const labelPair& r : now)
     {
