@@ -152,13 +152,15 @@ slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
 
 # channelFlowState (tests/cases/flowState/run documents each): on a 0.1 m
 # fed channel the front follows the integral of the sand's mean velocity
-# within 10 %; the fed channel to 0.42 s is flowing; a random pack seeded at
+# within 10 %; the fed channel to 0.82 s is flowing; a random pack seeded at
 # cv 0.32 in 0.04-0.06 m and held by a valve that stops the
-# water is a clog there (within a 2 mm bin); bad keywords
+# water is a clog there (within a 5 mm bin); a valve that stops the water
+# for 0.03 s makes the front stall and restart: intermittent; bad keywords
 # stop naming the file, keyword, value and range
 slurry_case_test(flowState_front_integral   flowState/run -m front)
 slurry_case_test(flowState_flowing          flowState/run -m flowing)
 slurry_case_test(flowState_clog_place       flowState/run -m clog)
+slurry_case_test(flowState_stop_go          flowState/run -m stopGo)
 slurry_case_test(flowState_bad_input        flowState/run -m badInput)
 
 # Bad input: non-zero exit, message naming file, keyword and valid range, no time written
