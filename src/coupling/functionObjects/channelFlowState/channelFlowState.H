@@ -56,6 +56,11 @@ Description
                    length, the counts of packs and restarts, and a one-line
                    summary (also logged at the end of the run)
 
+    The state lives in memory: a restarted run (startFrom latestTime)
+    starts it afresh in postProcessing/<name>/<restartTime>/ (travelled,
+    packs and windows from the restart on). In parallel the grains are
+    gathered on the master, which keeps the state and writes the files.
+
 Usage
     \verbatim
     channelFlowState
