@@ -4,20 +4,34 @@
 -------------------------------------------------------------------------------
 Description
     Momentum predictor of the volume-averaged (model A) equations:
-    d(eps U)/dt + div(eps U U) - div(eps nu grad U) = -eps grad(p) + eps G
-    + (particle source)/rho, p kinematic and without the hydrostatic part.
+    d(eps U)/dt + div(eps U U) - div(eps nuEff (grad U + dev2 grad U^T))
+    = -eps grad(p) + eps G + (particle source)/rho, p kinematic and without
+    the hydrostatic part. nuEff = nu + nut of the turbulence model
+    (createTurbulence.H, its divDevRhoReff), nu without
+    constant/turbulenceProperties (the same laminar terms, as they were).
 
 \*---------------------------------------------------------------------------*/
 
-const volScalarField porosityNu("porosityNu", porosity*nu);
-
+// The same operations in the same order as before the turbulence model
+// (today's laminar terms, then the particle and fvOptions sources), so a
+// case without constant/turbulenceProperties gives bitwise the same results
 fvVectorMatrix UEqn
 (
     fvm::ddt(porosity, U) + fvm::div(porosityPhi, U)
   - fvm::Sp(fvc::ddt(porosity) + fvc::div(porosityPhi), U)
-  - fvm::laplacian(porosityNu, U)
-  - fvc::div(porosityNu*dev2(T(fvc::grad(U))))
- ==
+);
+if (turbulence)
+{
+    UEqn += turbulence->divDevRhoReff(U);
+}
+else
+{
+    const volScalarField porosityNu("porosityNu", porosity*nu);
+    UEqn -= fvm::laplacian(porosityNu, U);
+    UEqn -= fvc::div(porosityNu*dev2(T(fvc::grad(U))));
+}
+UEqn -=
+(
   - fvm::Sp(particleDragCoeff/rho, U)
   + fvOptions(porosity, U)
 );

@@ -6,8 +6,9 @@ Description
     At every write: the channel Reynolds number D_h U/nu (D_h = 4 V/A_wall,
     2 W for a plane channel; U the mean interstitial fluid velocity
     sum(eps U V)/sum(eps V)) and the largest grain Reynolds number
-    eps |U_cell - v| d/nu, as the drag closures define it; a warning, once,
-    when the channel's exceeds the laminar range under the laminar model.
+    eps |U_cell - v| d/nu, as the drag closures define it (nu molecular);
+    a warning, once, when the channel's exceeds the laminar range and the
+    carrier is laminar (laminarCarrier, createTurbulence.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -44,7 +45,7 @@ if (hydraulicDiameter > 0)
     }
     Info<< endl;
 
-    if (channelRe > laminarReynoldsLimit && !laminarRangeWarned)
+    if (laminarCarrier && channelRe > laminarReynoldsLimit && !laminarRangeWarned)
     {
         laminarRangeWarned = true;
         WarningInFunction
@@ -53,9 +54,12 @@ if (hydraulicDiameter > 0)
             << mag(Umean) << " m/s, nu " << nuMean << " m2/s) at time "
             << runTime.timeName() << " is above the laminar range of channel"
             << " flow (" << laminarReynoldsLimit << "), and the carrier is"
-            << " laminar (slurryDemFoam has no turbulence model): the wall"
-            << " shear and the fluid velocities are the laminar ones, an"
-            << " underestimate of the friction of a turbulent channel."
-            << " (Reported once.)" << endl;
+            << " laminar (simulationType laminar, or no constant/"
+            << turbulenceModel::propertiesName << "): the wall shear and the"
+            << " fluid velocities are the laminar ones, an underestimate of the"
+            << " friction of a turbulent channel. A RAS model (kEpsilon or"
+            << " kOmegaSST, with wall functions instead of poiseuilleWall) is"
+            << " selected in constant/" << turbulenceModel::propertiesName
+            << " (README, \"Turbulence\"). (Reported once.)" << endl;
     }
 }

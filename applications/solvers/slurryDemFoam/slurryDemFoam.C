@@ -12,7 +12,9 @@ Description
     Transient solver for the volume-averaged incompressible flow of water
     through a packing or suspension of sand grains (PIMPLE), in the shape of
     DPMFoam. The fluid fraction (porosity) and the particle momentum source
-    (implicit and explicit parts) couple it to the DEM.
+    (implicit and explicit parts) couple it to the DEM. The carrier is
+    laminar, or turbulent with a phase-weighted RAS or LES model of
+    constant/turbulenceProperties (createTurbulence.H).
 
     The channel is driven either by fixed pressures at inlet and outlet, or,
     with cyclic inlet/outlet patches, by drivingPressureGradient (Pa/m) in
@@ -22,6 +24,8 @@ Description
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "poiseuilleWallFvPatchVectorField.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "demCloud.H"
@@ -63,6 +67,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
+    #include "createTurbulence.H"
     #include "createFvOptions.H"
     #include "initContinuityErrs.H"
     #include "createReynolds.H"
@@ -99,6 +104,11 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 #include "pEqn.H"
+            }
+
+            if (turbulence && pimple.turbCorr())
+            {
+                turbulence->correct();
             }
         }
 
