@@ -52,6 +52,17 @@ set_tests_properties(poiseuille_pressure_n40_dp1000 PROPERTIES TIMEOUT 1200)
 # a channel Reynolds number above 2300)
 slurry_case_test(reynolds_water_n2             reynolds/run -c water)
 slurry_case_test(reynolds_channel4mm_dp5000    reynolds/run -c slurry)
+# Turbulent plane channel of clear water (periodic, RAS with wall functions,
+# Re_Dh = 2 W U/nu about 1e4) against Dean's friction law, 10 %: k-epsilon
+# on 4 cells across (y+ 41) and on 2 (y+ 82, the coarsest mesh the wall
+# functions allow), k-omega SST on 4; OpenFOAM's nutkWallFunction reported
+# (u_tau from the coarse wall cell's k: 14 % low); poiseuilleWall walls
+# under a RAS model refused, naming the patch
+slurry_case_test(turbulentChannel_kEpsilon_n4_Re1e4  turbulentChannel/run -m kEpsilon -n 4 -r 1e4 -t 10)
+slurry_case_test(turbulentChannel_kEpsilon_n2_Re1e4  turbulentChannel/run -m kEpsilon -n 2 -r 1e4 -t 10)
+slurry_case_test(turbulentChannel_kOmegaSST_n4_Re1e4 turbulentChannel/run -m kOmegaSST -n 4 -r 1e4 -t 10)
+slurry_case_test(turbulentChannel_nutk_n4_Re1e4      turbulentChannel/run -m kEpsilon -n 4 -r 1e4 -f nutkWallFunction -t 0)
+slurry_case_test(turbulentChannel_poiseuilleWall_refused turbulentChannel/run -w poiseuilleWall)
 # The grains' side of the wall law (wallProfile true): two tracer grains in
 # the wall cells of the two-cell slot move at the parabola's local velocity
 # (1.5 U at the centreline, 1.125 U at W/4) within 1 %; exchange every step
