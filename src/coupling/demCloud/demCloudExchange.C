@@ -177,10 +177,19 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
         }
     }
     KSum /= V;
+    vectorField dragDensity(dragSum/V);
+    if (porosity_->smoothsExchange())
+    {
+        // The source coarse-grained over the porosity's length (the
+        // volume integrals kept: the momentum balance stays exact)
+        const scalarList radii(system_->radii().begin(), system_->radii().end());
+        porosity_->smoothDensity(radii, KSum);
+        porosity_->smoothDensity(radii, dragDensity);
+    }
     // Explicit coupling: no implicit part
     if (explicitDrag_) Kc = 0; else Kc = KSum;
     const vectorField& U = fields_.U.primitiveField();
-    Fc = (-dragSum)/V + Kc*U;
+    Fc = -dragDensity + Kc*U;
     fields_.particleDragCoeff.correctBoundaryConditions();
     fields_.particleForceExplicit.correctBoundaryConditions();
 

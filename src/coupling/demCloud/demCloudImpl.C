@@ -16,6 +16,7 @@
 #include "ListListOps.H"
 #include "emptyPolyPatch.H"
 #include "uniformDimensionedFields.H"
+#include "zeroGradientFvPatchFields.H"
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "mathematicalConstants.H"
@@ -382,7 +383,30 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
 {
     checkParticleStates("before the DEM substeps");
-    const volVectorField& U = fields_.U;
+    // The fluid velocity the grains see: U, or with a coarse-grained
+    // exchange U smoothed by the operator that spreads the drag source
+    // (its adjoint), zero-gradient at walls: the grains see the mean over
+    // the coarse-graining length, not the mesh's sub-grid drop to the wall
+    tmp<volVectorField> tU(fields_.U);
+    if (porosity_->smoothsExchange())
+    {
+        tU = tmp<volVectorField>::New
+        (
+            IOobject
+            (
+                "UCoarseGrained", mesh_.time().timeName(), mesh_,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
+            mesh_, dimensionedVector(fields_.U.dimensions(), Zero),
+            zeroGradientFvPatchVectorField::typeName
+        );
+        volVectorField& Uc = tU.ref();
+        Uc.primitiveFieldRef() = fields_.U.primitiveField();
+        const scalarList radii(system_->radii().begin(), system_->radii().end());
+        porosity_->smoothDensity(radii, Uc.primitiveFieldRef());
+        Uc.correctBoundaryConditions();
+    }
+    const volVectorField& U = tU();
     autoPtr<interpolation<vector>> UInterp(interpolation<vector>::New(interpolationScheme_, U));
     const volVectorField gradp(fvc::grad(fields_.p));
     const scalar rho = fields_.rho.value();
@@ -682,6 +706,16 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     interpolationScheme_ = cd.choice("interpolation", "cellPoint", {"cell", "cellPoint", "cellPointFace"});
     wallProfile_ = cd.onOff("wallProfile", false);
     if (wallProfile_) findWallFaces();
+    if (wallProfile_ && porosity_->smoothsExchange())
+    {
+        FatalIOErrorInFunction(couplingDict_)
+            << "wallProfile on and a coarse-grained exchange (porosityModel "
+            << porosity_->type() << " with smoothExchange) exclude each other in "
+            << couplingDict_.name() << ": with smoothExchange the grains see the"
+            << " fluid velocity averaged over the coarse-graining length, not"
+            << " the wall cell's sub-grid profile; switch one of them off"
+            << exit(FatalIOError);
+    }
     frozen_ = cd.onOff("frozenParticles", false);
     explicitDrag_ = cd.choice("dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
     // The models and their coefficient dictionaries, from the run-time

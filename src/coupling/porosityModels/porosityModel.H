@@ -21,7 +21,12 @@ Description
         is split over sample points instead, with a warning;
       - diffusion: the divided split smoothed by a conservative diffusion
         over a length of `bandwidth` particle diameters (diffusionCoeffs),
-        for cells as small as or smaller than particles.
+        for cells as small as or smaller than particles. With
+        `smoothExchange true` the drag exchange is coarse-grained by the
+        same diffusion: the drag source (implicit coefficient and explicit
+        force) is diffused, and the grains see the fluid velocity diffused
+        by the same operator (its adjoint: the drag's work on the fluid is
+        the work the grains receive).
 \*---------------------------------------------------------------------------*/
 
 #ifndef slurryPorosityModel_H
@@ -114,6 +119,28 @@ public:
         //- After all contributions (ownedRadii: this processor's owned
         //  particles): smoothing. Default: nothing
         virtual void finish(const UList<scalar>& ownedRadii, scalarField& volume) const
+        {}
+
+
+    // The drag exchange coarse-grained over the porosity's length
+    // (collective in parallel: every processor calls them)
+
+        //- Whether the model coarse-grains the exchange (default: no; the
+        //  drag goes to the particle's centre cell and the particle sees
+        //  the fluid velocity interpolated at its centre)
+        virtual bool smoothsExchange() const
+        {
+            return false;
+        }
+
+        //- Smooth a per-cell density (value per unit volume) in place
+        //  over the model's length, conserving its volume integral
+        //  (mean particle radius: ownedRadii of every processor). Default:
+        //  unchanged
+        virtual void smoothDensity(const UList<scalar>& ownedRadii, scalarField& density) const
+        {}
+
+        virtual void smoothDensity(const UList<scalar>& ownedRadii, vectorField& density) const
         {}
 };
 

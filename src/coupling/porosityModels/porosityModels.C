@@ -219,10 +219,13 @@ public:
 };
 
 
-//- The divided split (smooth in time as grains move), diffused
+//- The divided split (smooth in time as grains move), diffused; with
+//  smoothExchange the drag exchange diffused by the same operator
 class diffusion : public divided
 {
     scalar bandwidth_;
+
+    bool smoothExchange_;
 
     //- Stable explicit diffusion step (D = 1) of this (static) mesh:
     //  dt sum_f(|S_f|/delta_f) <= V/2 for every cell
@@ -251,23 +254,60 @@ class diffusion : public divided
         return 0.5*gMin(mesh_.V().field()/coeffSum);
     }
 
+    //- Diffuse a density for a time T with D = 1, so that the spread
+    //  sqrt(2T) is bandwidth mean particle diameters. Explicit steps with
+    //  zero-flux walls (coupled patches: cyclic, processor): conservative
+    //  to round-off. The step is symmetric in the volume-weighted inner
+    //  product, so the operator is its own adjoint: the drag source
+    //  diffused and the velocity the grains see diffused keep the
+    //  exchange's work consistent.
+    template<class Type>
+    void diffuse(const UList<scalar>& radii, Field<Type>& density) const
+    {
+        // (parallel: the mean over all processors' particles, none may
+        // return before the collective steps below)
+        if (!returnReduce(radii.size(), sumOp<label>())) return;
+        const scalar d = 2*gAverage(scalarField(radii));
+        const scalar T = 0.5*sqr(bandwidth_*d);
+        GeometricField<Type, fvPatchField, volMesh> phi
+        (
+            IOobject
+            (
+                "coarseGrained", mesh_.time().timeName(), mesh_,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
+            mesh_, dimensioned<Type>(dimless, Zero),
+            zeroGradientFvPatchField<Type>::typeName
+        );
+        phi.primitiveFieldRef() = density;
+        phi.correctBoundaryConditions();
+
+        const label nSteps = max(1, label(std::ceil(T/dtStable_)));
+        const scalar dt = T/nSteps;
+        for (label s = 0; s < nSteps; ++s)
+        {
+            phi.primitiveFieldRef() += dt*fvc::laplacian(phi)().primitiveField();
+            phi.correctBoundaryConditions();
+        }
+        density = phi.primitiveField();
+    }
+
 public:
     TypeName("diffusion");
 
     diffusion(const dictionary& dict, const fvMesh& mesh)
     :
         divided(dict, mesh, false),
-        bandwidth_(readBandwidth(dict)),
+        bandwidth_(0),
+        smoothExchange_(false),
         dtStable_(stableStep())
-    {}
-
-    static scalar readBandwidth(const dictionary& coeffs)
     {
-        checkedDict c(coeffs);
-        const scalar b = c.number("bandwidth", 2, {0, 20, true, false},
+        checkedDict c(dict);
+        bandwidth_ = c.number("bandwidth", 2, {0, 20, true, false},
             "smoothing length in particle diameters");
+        smoothExchange_ = c.onOff("smoothExchange", false,
+            "the drag source and the fluid velocity the grains see diffused too");
         c.checkUnknown();
-        return b;
     }
 
     void solidVolume
@@ -283,32 +323,24 @@ public:
 
     void finish(const UList<scalar>& radii, scalarField& volume) const
     {
-        // (parallel: the mean over all processors' particles, none may
-        // return before the collective steps below)
-        if (!returnReduce(radii.size(), sumOp<label>())) return;
+        scalarField fraction(volume/mesh_.V());
+        diffuse(radii, fraction);
+        volume = fraction*mesh_.V();
+    }
 
-        // Diffuse the solid fraction for a time T with D = 1, so that the
-        // spread sqrt(2T) is bandwidth particle diameters. Explicit steps
-        // with zero-flux walls: conservative to round-off.
-        const scalar d = 2*gAverage(scalarField(radii));
-        const scalar T = 0.5*sqr(bandwidth_*d);
-        volScalarField phi
-        (
-            IOobject("solidFraction", mesh_.time().timeName(), mesh_),
-            mesh_, dimensionedScalar(dimless, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        );
-        phi.primitiveFieldRef() = volume/mesh_.V();
-        phi.correctBoundaryConditions();
+    bool smoothsExchange() const
+    {
+        return smoothExchange_;
+    }
 
-        const label nSteps = max(1, label(std::ceil(T/dtStable_)));
-        const scalar dt = T/nSteps;
-        for (label s = 0; s < nSteps; ++s)
-        {
-            phi.primitiveFieldRef() += dt*fvc::laplacian(phi)().primitiveField();
-            phi.correctBoundaryConditions();
-        }
-        volume = phi.primitiveField()*mesh_.V();
+    void smoothDensity(const UList<scalar>& radii, scalarField& density) const
+    {
+        diffuse(radii, density);
+    }
+
+    void smoothDensity(const UList<scalar>& radii, vectorField& density) const
+    {
+        diffuse(radii, density);
     }
 };
 
