@@ -162,7 +162,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         emptyChannel lastGrainLeaves seedNoParticle seedKeywordMisspelt seedSubKeywordMisspelt
         demPropertiesMissing demPropertiesEmpty demPropertiesBrokenHeader
         demPropertiesRemovedAtRestart coeffsKeywordMisspelt coeffsOfModelWithout
-        coeffsOfModelNotSelected bandwidthHuge grainInsideWall grainWiderThanChannel
+        coeffsOfModelNotSelected bandwidthHuge smoothExchangeWithWallProfile smoothExchangeNotSwitch
+        grainInsideWall grainWiderThanChannel
         duplicateParticleId radiusTiny spinHuge coincidentRelaxed particlesUnknownKeyword
         nParticlesNonInteger restartWaitingInconsistent restartHistoryUnequal
         restartHistoryPartnerMissing restartNegativeCounter restartNegativeTime
@@ -209,6 +210,10 @@ slurry_case_test(parallel_matches_serial        parallel/run -m match -t 1e-9 -f
 slurry_case_test(parallel_matches_serial_3d     parallel/run -m match3d -t 1e-9)
 slurry_case_test(parallel_porosity_divided      parallel/run -m porosity -p divided -f 1e-12)
 slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diffusion -f 1e-12)
+# the coarse-grained exchange: the diffused drag source (particleDragCoeff)
+# and porosity match serial; the grains' filtered fluid velocity too (the
+# frozen grains' drag, from it, is what particleDragCoeff holds)
+slurry_case_test(parallel_porosity_diffusion_exchange parallel/run -m porosity -p diffusion -c "smoothExchange true" -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
 # open inlet and outlet on different processors: counts exact every step,
