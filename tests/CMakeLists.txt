@@ -123,6 +123,17 @@ slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
 # Hindered settling (periodic box, cv 0.03/0.06/0.12): Richardson-Zaki
 # exponent within 15% of Garside & Al-Dibouni
 slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
+# The coarse-grained exchange (diffusion over 3 grain diameters with
+# smoothExchange, tests/benchmarks/meshConvergence) keeps the tolerances on
+# the meshes of 2, 4, 8 (fixed bed) cells across the 4 mm channel: cells of
+# 2, 1, 0.5 mm (finer ones measured by hand: README)
+foreach(n 6 12 24)
+    slurry_case_test(fixedBed_ergun_diffusion_exchange_n${n} fixedBed/run -m diffusion -c "bandwidth 3, smoothExchange true" -n ${n} -t 5)
+endforeach()
+foreach(n 15 30)
+    slurry_case_test(settling_diffusion_exchange_n${n} settling/run -m diffusion -c "bandwidth 3, smoothExchange true" -n ${n} -t 3)
+endforeach()
+slurry_case_test(hinderedSettling_diffusion_exchange_n6 hinderedSettling/run -p diffusion -k "bandwidth 3, smoothExchange true" -n 6 -t 15)
 
 # tutorials/dropTest: Allrun in a temporary copy; columns, no rebound at St < 5,
 # e/e_dry within 0.15 of exp(-35/St) for 30 <= St <= 1000 (0.20 for the 0.6 mm pair), PNG
