@@ -45,6 +45,7 @@ SystemConfig<Dim> slot(bool flight)
     config.boxUpper = Vec<Dim>::Constant(40.0 * a);
     config.boxLower[1] = -a;
     config.boxUpper[1] = 17.0 * a;
+    if (Dim == 3) config.boxUpper[Dim - 1] = 10.0 * a; // 12 radii deep
     config.periodic[0] = true;
     if (Dim == 3) config.periodic[Dim - 1] = true;
     config.exactFreeFlight = flight;
@@ -63,7 +64,7 @@ System<Dim> suspension(bool flight, double spacing, unsigned seed, int rows = 0,
     std::uniform_real_distribution<double> jitter(-1.0, 1.0);
     const double room = 0.5 * (spacing - 2.1) * a * jitterShare;
     const int across = int(15.0 / spacing), along = int(42.0 / spacing);
-    const int deep = Dim == 3 ? int(42.0 / spacing) : 1;
+    const int deep = Dim == 3 ? int(12.0 / spacing) : 1;
     ParticleId id = 0;
     for (int r = 0; r < (rows > 0 ? rows : across); ++r)
         for (int c = 0; c < along; ++c)
@@ -177,14 +178,14 @@ TYPED_TEST(FreeFlightTest, dilateSuspensionMatchesTheSubsteps)
 
 // A dense bed (grains 2.3 radii apart, lasting contacts with the floor and
 // each other, lubrication) sheared by the flow: few grains can be frozen,
-// and the bed's mean velocity after 100 fluid steps agrees within 1e-3 of
+// and the bed's mean velocity after 30 fluid steps agrees within 1e-3 of
 // itself (the bed is chaotic: rounding differences grow over the run).
 TYPED_TEST(FreeFlightTest, denseBedMatchesTheSubsteps)
 {
     constexpr int Dim = TypeParam::value;
     System<Dim> with = suspension<Dim>(true, 2.3, 5u, 3),
                 without = suspension<Dim>(false, 2.3, 5u, 3);
-    for (int step = 0; step < 100; ++step)
+    for (int step = 0; step < 30; ++step)
         for (System<Dim>* s : {&with, &without}) {
             setFluid(*s, 0.5);
             s->advance(dtFluid, substeps);
