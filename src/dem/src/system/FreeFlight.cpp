@@ -44,6 +44,14 @@ FreeFlight<Dim> flightOf(const Particles<Dim>& p, std::size_t i, const Vec<Dim>&
     return f;
 }
 
+// The contact-free velocity at t and the reach bound t max(|v0|, |v(t)|)
+template <int Dim>
+double contactFreeReach(const FreeFlight<Dim>& f, double t, Vec<Dim>& vEnd)
+{
+    vEnd = f.velocity(FlightFactors(f.rate, t));
+    return t * std::max(f.v0.norm(), vEnd.norm());
+}
+
 // An active particle's budget of deviation from its straight path: the
 // contact-free deviation with room for what contacts add, and a floor
 constexpr double budgetFactor = 1.25;
@@ -56,9 +64,8 @@ constexpr double slack = 1e-6;
 template <int Dim>
 double System<Dim>::flightReach(std::size_t i, double t) const
 {
-    const FreeFlight<Dim> f = flightOf(particles_, i, bodyForce(i));
-    const Vector vEnd = f.velocity(FlightFactors(f.rate, t));
-    return t * std::max(f.v0.norm(), vEnd.norm());
+    Vector vEnd;
+    return contactFreeReach(flightOf(particles_, i, bodyForce(i)), t, vEnd);
 }
 
 template <int Dim>
@@ -101,8 +108,7 @@ void System<Dim>::freezeIsolated(double dtFluid, int nSubsteps)
     std::vector<double> budget(n);
     for (std::size_t i = 0; i < n; ++i) {
         const FreeFlight<Dim> f = flightOf(p, i, bodyForces_[i]);
-        vEnd[i] = f.velocity(FlightFactors(f.rate, t));
-        reach[i] = t * std::max(f.v0.norm(), vEnd[i].norm());
+        reach[i] = contactFreeReach(f, t, vEnd[i]);
         // |x(t) - x0 - v0 t| <= t |v(T) - v0| without contacts
         budget[i] = budgetFactor * t * (vEnd[i] - f.v0).norm() + budgetFloor * reachRadius[i];
         fl.budget[i] = budget[i] * budget[i];

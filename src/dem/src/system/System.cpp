@@ -335,6 +335,16 @@ void System<Dim>::prepareBodyForces()
 template <int Dim>
 double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForces, double elapsed)
 {
+    // Two compiled loops: the free-flight checks cost nothing when off
+    return flight_.engaged ? kickDriftPass<true>(kickTime, driftTime, resetForces, elapsed)
+                           : kickDriftPass<false>(kickTime, driftTime, resetForces, elapsed);
+}
+
+template <int Dim>
+template <bool Flight>
+double System<Dim>::kickDriftPass(double kickTime, double driftTime, bool resetForces,
+                                  double elapsed)
+{
     // One pass per step over the particles (memory traffic dominates
     // outside the contact loop): kick, drift, the skin check, and the
     // reset of the forces to the body force for the next evaluation.
@@ -357,14 +367,14 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
     const double* relaxedOverRateOf = kick.relaxedOverRate.data();
     // Frozen particles (exact free flight) are skipped; the others must
     // stay within their displacement budget while some are frozen
-    const char* frozen = flight_.engaged ? flight_.frozen.data() : nullptr;
+    const char* frozen = flight_.frozen.data();
     const Vector* start = flight_.start.data();
     const Vector* startVelocity = flight_.startVelocity.data();
     const double* budget = flight_.budget.data();
     bool exceeded = false;
     double moved2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        if (frozen && frozen[i]) continue;
+        if (Flight && frozen[i]) continue;
         const double inverseMass = p.inverseMass[i];
         if (fluid && p.dragCoefficient[i] > 0.0) {
             // Exact solution of dv/dt = a + rate (u_f - v) over the kick,
@@ -388,7 +398,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
             Vector moved = p.position[i] - reference[i];
             if (periodic) moved = box_.minimumImage(moved);
             moved2 = std::max(moved2, moved.squaredNorm());
-            if (frozen) {
+            if constexpr (Flight) {
                 const Vector deviation = p.position[i] - start[i] - startVelocity[i] * elapsed;
                 exceeded = exceeded || deviation.squaredNorm() > budget[i];
             }
@@ -398,7 +408,7 @@ double System<Dim>::kickDrift(double kickTime, double driftTime, bool resetForce
             p.torque[i] = SpinTraits<Dim>::zero();
         }
     }
-    if (frozen) flight_.budgetExceeded = flight_.budgetExceeded || exceeded;
+    if (Flight) flight_.budgetExceeded = flight_.budgetExceeded || exceeded;
     return moved2;
 }
 

@@ -244,6 +244,9 @@ private:
     // start, optionally reset the forces to the body force; returns the
     // largest squared move since the list build.
     double kickDrift(double kickTime, double driftTime, bool resetForces, double elapsed = 0.0);
+    // Its loop, with (Flight) or without the free-flight checks
+    template <bool Flight>
+    double kickDriftPass(double kickTime, double driftTime, bool resetForces, double elapsed);
     // The drag kick factors of substep dt (kicks of dt and dt/2).
     void prepareDragKicks(double dt);
     // bodyForces_ for the current particles and order
