@@ -23,7 +23,7 @@ TEST(ContactSchema, defaultConstructedSettingsHoldTheTableDefaults)
         EXPECT_EQ(contactParameterValue(settings, p.key), p.defaultValue) << p.key;
         EXPECT_TRUE(p.contains(p.defaultValue)) << p.key << " default outside its range";
     }
-    EXPECT_EQ(members, 12);
+    EXPECT_EQ(members, 13);
 }
 
 TEST(ContactSchema, lubricationIsOnByDefault)

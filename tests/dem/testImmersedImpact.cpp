@@ -160,3 +160,45 @@ TYPED_TEST(ImmersedImpact, squeezeForceOnPairsAndWallsUsesEffectiveRadius)
         EXPECT_NEAR(wallForce, expectedWall, 1e-6 * expectedWall) << "gap/a " << gap / a;
     }
 }
+
+// lubricationRadius: the pair squeeze force with the pair's mean radius is
+// (a / (a/2))^2 = 4 times the reduced-radius force for equal grains; a
+// wall's force is the same either way. Measured from the velocity change
+// of one substep at a gap of 0.02 a (no overlap: the squeeze force alone);
+// relative tolerance 1e-6: the step's second force evaluation sees the
+// approach slowed by the first half-kick, by about 1e-7 of it at this step.
+template <int Dim>
+double squeezeImpulse(LubricationRadius radius, bool wall)
+{
+    SystemConfig<Dim> config = immersedConfig<Dim>(1.0e-3, true);
+    config.contact.lubricationRadius = radius;
+    config.contact.elastohydrodynamicGap = false;
+    if (!wall) config.walls.clear();
+    System<Dim> system(config);
+    const double a = 3.0e-4, gap = 0.02 * a, v = 1.0e-3, dt = 1.0e-10;
+    if (wall) {
+        system.addParticle(1, (a + gap) * unit<Dim>(1), -v * unit<Dim>(1), a, 1.05 * a, density);
+    } else {
+        const Vec<Dim> half = 0.5 * (2.0 * a + gap) * unit<Dim>(0);
+        system.addParticle(1, -half, v * unit<Dim>(0), a, 1.05 * a, density);
+        system.addParticle(2, half, -v * unit<Dim>(0), a, 1.05 * a, density);
+    }
+    system.advance(dt, 1);
+    return wall ? system.velocities()[0].y() + v : v - system.velocities()[0].x();
+}
+
+TYPED_TEST(ImmersedImpact, lubricationRadiusGrainIsFourTimesThePairForceAndLeavesTheWall)
+{
+    constexpr int Dim = TypeParam::value;
+    const double reduced = squeezeImpulse<Dim>(LubricationRadius::reduced, false);
+    const double grain = squeezeImpulse<Dim>(LubricationRadius::grain, false);
+    ASSERT_GT(reduced, 0.0);
+    EXPECT_NEAR(grain / reduced, 4.0, 4.0e-6);
+    // The reduced-radius pair force against its formula: 6 pi mu (a/2)^2 (2v) / h
+    const double a = 3.0e-4, m = density * (4.0 / 3.0) * pi * a * a * a;
+    EXPECT_NEAR(reduced, 6.0 * pi * 1.0e-3 * 0.25 * a * a * 2.0e-3 / (0.02 * a) * 1.0e-10 / m,
+                1.0e-6 * reduced);
+    const double wallReduced = squeezeImpulse<Dim>(LubricationRadius::reduced, true);
+    EXPECT_GT(wallReduced, 0.0);
+    EXPECT_EQ(wallReduced, squeezeImpulse<Dim>(LubricationRadius::grain, true));
+}

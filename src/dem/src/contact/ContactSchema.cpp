@@ -126,6 +126,8 @@ void setContactParameter(ContactSettings& s, std::string_view key, double value)
         s.frictionCoefficient = value;
     else if (key == "lubrication")
         s.lubrication = value != 0.0;
+    else if (key == "lubricationRadius")
+        s.lubricationRadius = LubricationRadius(int(value));
     else if (key == "roughnessRatio")
         s.roughnessRatio = value;
     else if (key == "elastohydrodynamicGap")
@@ -149,6 +151,7 @@ double contactParameterValue(const ContactSettings& s, std::string_view key)
     if (key == "tangentialModel") return double(int(s.tangentialModel));
     if (key == "frictionCoefficient") return s.frictionCoefficient;
     if (key == "lubrication") return s.lubrication ? 1.0 : 0.0;
+    if (key == "lubricationRadius") return double(int(s.lubricationRadius));
     if (key == "roughnessRatio") return s.roughnessRatio;
     if (key == "elastohydrodynamicGap") return s.elastohydrodynamicGap ? 1.0 : 0.0;
     if (key == "maximumImpactSpeed") return s.maximumImpactSpeed;

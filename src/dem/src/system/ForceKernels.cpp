@@ -15,7 +15,11 @@ template <int Dim, class Law>
 class ComposedForceKernel final : public ForceKernel<Dim>
 {
 public:
-    explicit ComposedForceKernel(const Law& law) : law_(law) {}
+    // pairLubricationMix: 0 gives the pair squeeze force the reduced radius,
+    // 1 the pair's mean radius (ContactSettings::lubricationRadius)
+    ComposedForceKernel(const Law& law, double pairLubricationMix)
+        : law_(law), pairLubricationMix_(pairLubricationMix)
+    {}
 
     bool usesApparentRadius() const override { return decltype(Law::lubrication)::active; }
 
@@ -27,6 +31,7 @@ public:
 
 private:
     Law law_;
+    double pairLubricationMix_;
     static constexpr bool lubricated = decltype(Law::lubrication)::active;
 
     void addPairForces(ForceContext<Dim>& context) const
@@ -82,6 +87,9 @@ private:
                 const double both = 1.0 / (inverseMassSum * radiusSum);
                 c.effectiveMass = radiusSum * both;
                 c.effectiveRadius = ai * aj * inverseMassSum * both;
+                // Exactly effectiveRadius with the mix 0 (the default)
+                c.lubricationRadius =
+                    c.effectiveRadius + pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
                 c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
                 const ContactForce<Dim> f = law_(c, context.dt, history[k]);
                 forceI += f.total;
@@ -141,6 +149,7 @@ private:
             c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
             c.effectiveMass = 1.0 / p.inverseMass[i];
             c.effectiveRadius = ai;
+            c.lubricationRadius = ai;
             c.roughnessGap = context.roughnessRatio * ai;
             const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[k]);
             p.force[i] += f.total;
@@ -159,10 +168,11 @@ std::unique_ptr<ForceKernel<Dim>> withLubrication(const ContactSettings& s, doub
     if (s.lubrication) {
         using Law = ContactLaw<Normal, Tangential, ApparentRadiusLubrication>;
         return std::make_unique<ComposedForceKernel<Dim, Law>>(
-            Law{normal, tangential, makeLubrication(s, viscosity)});
+            Law{normal, tangential, makeLubrication(s, viscosity)},
+            s.lubricationRadius == LubricationRadius::grain ? 1.0 : 0.0);
     }
     using Law = ContactLaw<Normal, Tangential, NoLubrication>;
-    return std::make_unique<ComposedForceKernel<Dim, Law>>(Law{normal, tangential, {}});
+    return std::make_unique<ComposedForceKernel<Dim, Law>>(Law{normal, tangential, {}}, 0.0);
 }
 
 template <int Dim, class Normal>

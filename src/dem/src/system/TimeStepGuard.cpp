@@ -40,11 +40,20 @@ TimeStepLimit criticalTimeStep(const ContactSettings& contact, const TimeStepGua
         limit = {tc / guard.stepsPerCollision, "linear contact"};
     }
     if (contact.lubrication) {
+        // Against a wall: mass m, radius a; between two grains: m/2 and the
+        // reduced radius a/2 (a with lubricationRadius grain), the same gap.
         const double gap = contact.roughnessRatio * smallestRadius;
         const double damping = 6.0 * pi * viscosity * smallestRadius * smallestRadius / gap;
         const double lubricationStep = guard.dampingStepFraction * 2.0 * smallestMass / damping;
         if (lubricationStep < limit.criticalStep)
             limit = {lubricationStep, "lubrication damping at the roughness gap"};
+        const double pairLubricationRadius =
+            contact.lubricationRadius == LubricationRadius::grain ? smallestRadius : pairRadius;
+        const double pairDamping =
+            6.0 * pi * viscosity * pairLubricationRadius * pairLubricationRadius / gap;
+        const double pairStep = guard.dampingStepFraction * 2.0 * pairMass / pairDamping;
+        if (pairStep < limit.criticalStep)
+            limit = {pairStep, "pair lubrication damping at the roughness gap"};
     }
     return limit;
 }

@@ -21,6 +21,8 @@ struct ContactState
     Vec<Dim> relativeVelocity; // of i's contact point relative to the partner's
     double effectiveMass;      // m_i m_j / (m_i + m_j), m_i against a wall
     double effectiveRadius;    // a_i a_j / (a_i + a_j), a_i against a wall
+    double lubricationRadius;  // a of the squeeze force: effectiveRadius, or
+                               // the pair's mean radius (lubricationRadius grain)
     double roughnessGap;       // h_min floor of the lubrication part
 };
 
@@ -64,7 +66,7 @@ struct ContactLaw
         if constexpr (Lubrication::active) {
             const double minimumGap =
                 lubrication.minimumGap(c.roughnessGap, std::abs(approachSpeed), c.effectiveRadius);
-            normalForce += lubrication(c.gap, approachSpeed, c.effectiveRadius, minimumGap);
+            normalForce += lubrication(c.gap, approachSpeed, c.lubricationRadius, minimumGap);
         }
         return {normalForce * c.normal + tangentialForce, tangentialForce};
     }

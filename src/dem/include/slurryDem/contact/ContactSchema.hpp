@@ -67,8 +67,8 @@ constexpr ContactParameter onOff(std::string_view key, bool value, std::string_v
 } // namespace schema
 
 // The table. Choices are listed in the order of their enums
-// (NormalModel, TangentialModel in ContactSettings.hpp).
-inline constexpr std::array<ContactParameter, 13> contactParameters{{
+// (NormalModel, TangentialModel, LubricationRadius in ContactSettings.hpp).
+inline constexpr std::array<ContactParameter, 14> contactParameters{{
     schema::choice("normalModel", 0, {"linear", "hertz", ""}, "dry normal contact law"),
     schema::real("restitution", 0.9, 0.0, true, 1.0, false, "",
                  "dry normal coefficient of restitution the dashpot is set for"),
@@ -88,6 +88,14 @@ inline constexpr std::array<ContactParameter, 13> contactParameters{{
     schema::onOff("lubrication", true,
                   "the reference's lubrication contact model (squeeze film within the "
                   "apparent radius; needs the fluid viscosity)"),
+    // The reduced radius of Davis, Serayssol & Hinch (1986) by default; the
+    // reference writes 6 pi mu a^2 v / x with a "the particle radius", so
+    // "grain" reads it literally (4 times the pair force of equal grains).
+    schema::choice(
+        "lubricationRadius", 0, {"reduced", "grain", ""},
+        "radius a of the pair squeeze force 6 pi mu a^2 v / h: reduced a_i a_j/(a_i + a_j), "
+        "or grain (the pair's mean radius, the reference's formula read literally); "
+        "a wall always uses the grain's radius"),
     schema::real("roughnessRatio", 1.0e-3, 0.0, true, 1.0, false, "",
                  "smallest squeeze gap h_min / radius (surface roughness)"),
     schema::onOff("elastohydrodynamicGap", true,

@@ -15,6 +15,7 @@ namespace slurry::dem {
 
 enum class NormalModel { linear, hertz };
 enum class TangentialModel { frictionless, coulombSpring };
+enum class LubricationRadius { reduced, grain };
 
 struct ContactSettings
 {
@@ -35,6 +36,10 @@ struct ContactSettings
 
     // The reference's lubrication contact model (needs fluid viscosity).
     bool lubrication = contactDefault("lubrication") != 0.0;
+    // Radius of the pair squeeze force: reduced a_i a_j/(a_i + a_j) or the
+    // grains' mean radius (a wall: the grain's radius either way).
+    LubricationRadius lubricationRadius =
+        LubricationRadius(int(contactDefault("lubricationRadius")));
     // Roughness gap as a fraction of the particle radius (mean radius of a
     // pair): the smallest gap the squeeze force is evaluated at.
     double roughnessRatio = contactDefault("roughnessRatio");
