@@ -65,7 +65,12 @@ CSV_COLUMNS = [
     "sand_velocity", "fluid_velocity", "ratio", "sand_std", "fluid_std", "drift_sand",
     "cv_measured", "area_fraction", "n_particles", "coordination_pp", "coordination_pw",
     "granular_temperature", "fluctuation_energy_J", "sim_time_s", "avg_from_s",
-    "cpu_s", "wall_s", "started_utc", "load_start", "load_end", "seeding", "solver_build", "error"]
+    "cpu_s", "wall_s", "started_utc", "load_start", "load_end", "seeding", "solver_build", "error",
+    # fed channels (kind fed): channelFlowState's flow state and the feed
+    "flow_state", "front_m", "travelled_m", "front_at_outlet_s", "packs_formed", "front_restarts",
+    "clog_formed_s", "clog_from_m", "clog_to_m", "fed_cv", "blocked_steps",
+    # dictionary overrides of the case ("file:entry=value", ';'-separated)
+    "sets"]
 
 
 def fmt_cv(cv):
@@ -73,25 +78,51 @@ def fmt_cv(cv):
 
 
 def case_name(s):
-    return (f"{s['kind']}-W{s['W'] * 1e3:g}mm-dp{s['dp']:g}-cv{fmt_cv(s['cv'])}"
+    name = (f"{s['kind']}-W{s['W'] * 1e3:g}mm-dp{s['dp']:g}-cv{fmt_cv(s['cv'])}"
             f"-s{s['seed']}-{'lub' if s['lub'] else 'nolub'}")
+    if s.get("sets"):
+        import hashlib
+        name += "-x" + hashlib.sha1("\n".join(s["sets"]).encode()).hexdigest()[:8]
+    return name
 
 
-def make_spec(kind, W, dp, cv, seed=1, lub=True, group="grid", end=None):
+def fed_end_time(dp):
+    """Simulated time of a fed channel at most (the driver stops it once its
+    flow state is decided): the sand needs about L / u_s to cross the
+    channel, u_s falling with dp"""
+    return 5.0 if dp < 300 else 4.0 if dp < 800 else 3.0
+
+
+def make_spec(kind, W, dp, cv, seed=1, lub=True, group="grid", end=None, sets=()):
+    """A case: kind periodic (segment), full (prefilled 0.5 m channel,
+    grains re-injected) or fed (clear 0.5 m channel, sand fed at the inlet);
+    sets: dictionary overrides "file:entry=value" (foamDictionary -entry
+    syntax, e.g. "constant/demProperties:contact/frictionCoefficient=0.3")"""
+    if kind not in ("periodic", "full", "fed"):
+        raise ValueError(f"kind {kind!r}: expected periodic, full or fed")
     if end is None:
-        end = (5.0 if W > 3e-3 else 4.0) if kind == "periodic" else 1.0
+        end = ((5.0 if W > 3e-3 else 4.0) if kind == "periodic"
+               else fed_end_time(dp) if kind == "fed" else 1.0)
+    for item in sets:
+        if not re.fullmatch(r"[\w./]+:[\w/]+=.+", item):
+            raise ValueError(f"override {item!r}: expected file:entry=value")
     return dict(kind=kind, W=W, dp=float(dp), cv=round(cv, 4), seed=int(seed),
-                lub=bool(lub), group=group, endTime=float(end))
+                lub=bool(lub), group=group, endTime=float(end), sets=sorted(sets))
 
 
 def spec_key(s):
     """What makes a result reusable (the group is only a label)"""
-    return {k: s[k] for k in ("kind", "W", "dp", "cv", "seed", "lub", "endTime")}
+    key = {k: s[k] for k in ("kind", "W", "dp", "cv", "seed", "lub", "endTime")}
+    if s.get("sets"):
+        key["sets"] = list(s["sets"])
+    return key
 
 
 def grains(s):
     L = SEGMENT if s["kind"] == "periodic" else REF_LENGTH
-    return densePack.particle_count(s["W"], L, DEPTH, D, s["cv"])
+    n = densePack.particle_count(s["W"], L, DEPTH, D, s["cv"])
+    # a fed channel fills from clear water: about half full on average
+    return n // 2 if s["kind"] == "fed" else n
 
 
 def estimate_cpu(s):
@@ -170,11 +201,63 @@ STOP_FO = """functions
 """
 
 
+FED_TUTORIAL = "channel2mmFeed"   # the fed channel's dictionaries
+
+
+def prepare_fed(s, d):
+    """A fed channel: tutorials/channel2mmFeed (clear water, sand fed at the
+    inlet, grains removed at the outlet, channelFlowState) with the study's
+    physics of tutorials/channel2mm|4mm (the coarse-mesh wall law) and the
+    width W; the water starts at the clear-water plane-Poiseuille velocity
+    of dp, the feed at t = 0 (ramped over 0.01 s)"""
+    src = os.path.join(TUT, FED_TUTORIAL)
+    for sub in ("0.orig", "constant", "system"):
+        shutil.copytree(os.path.join(src, sub), os.path.join(d, sub))
+    for f in ("feedReport.py",):
+        shutil.copy(os.path.join(src, f), d)
+    # the width (blockMeshDict's W) and the walls of the channels the
+    # periodic and full cases copy
+    set_entry(os.path.join(d, "system", "blockMeshDict"), "W", f"{s['W']:g}")
+    ref = os.path.join(TUT, f"channel{s['W'] * 1e3:g}mm")
+    if not os.path.isdir(ref):
+        raise CaseError(f"fed channels exist for W = 2 and 4 mm only (no {ref})")
+    walls = re.search(r"(?m)^\s*walls\s*\{[^}]*\}", open(os.path.join(ref, "0.orig", "U")).read())
+    U = os.path.join(d, "0.orig", "U")
+    sub_once(U, r"(?m)^\s*walls\s*\{[^}]*\}", walls.group(0).replace("\\", "\\\\"))
+    nu = slurryfoam.read_scalar(os.path.join(d, "constant", "transportProperties"), "nu")
+    u0 = s["W"] ** 2 * s["dp"] / (12 * nu * RHO * REF_LENGTH)
+    sub_once(U, r"(?m)^internalField\s+[^;]*;", f"internalField   uniform ({u0:.6g} 0 0);")
+    set_entry(os.path.join(d, "0.orig", "p"), "pInlet", f"{s['dp'] / RHO:.10g}")
+    cp = os.path.join(d, "constant", "couplingProperties")
+    sub_once(cp, r"(?m)^(\s*concentration\s+)[^;]*;", rf"\g<1>{s['cv']:g};")
+    sub_once(cp, r"(?m)^(\s*seed\s+)[^;]*;", rf"\g<1>{s['seed']};")
+    cd = os.path.join(d, "system", "controlDict")
+    return cd
+
+
+def apply_sets(s, d):
+    """The spec's dictionary overrides, by foamDictionary (which refuses an
+    entry path that does not exist: an override never silently misses)"""
+    for item in s.get("sets", ()):
+        path, rest = item.split(":", 1)
+        entry, value = rest.split("=", 1)
+        f = os.path.join(d, path)
+        if not os.path.isfile(f):
+            raise CaseError(f"override {item!r}: no file {path} in the case")
+        r = subprocess.run(["foamDictionary", "-entry", entry, f], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise CaseError(f"override {item!r}: no entry {entry} in {path}")
+        run(["foamDictionary", "-entry", entry, "-set", value, f], d, "log.foamDictionary")
+
+
 def prepare(s, d):
     """Build the case directory d from the tutorials"""
     os.makedirs(os.path.join(d, "system"))
     W_mm = s["W"] * 1e3
-    if s["kind"] == "periodic":
+    if s["kind"] == "fed":
+        shutil.rmtree(os.path.join(d, "system"))
+        stats = cd = prepare_fed(s, d)
+    elif s["kind"] == "periodic":
         shutil.copy(os.path.join(TUT, "channel4mmPeriodic", "system", "controlDict"),
                     os.path.join(d, "system"))
         run([os.path.join(ROOT, "etc", "tools", "makeSegment"), f"{s['W']:g}", f"{s['cv']:g}",
@@ -198,14 +281,18 @@ def prepare(s, d):
     set_entry(cd, "endTime", f"{s['endTime']:g}")
     set_entry(cd, "writeInterval", "0.1")
     set_entry(cd, "purgeWrite", "10")
-    sub_once(stats, r"(?m)^(\s*stopAtClog\s+)\w+;", r"\1true;")
+    if s["kind"] != "fed":   # a fed channel's clog is channelFlowState's (the driver stops it)
+        sub_once(stats, r"(?m)^(\s*stopAtClog\s+)\w+;", r"\1true;")
     sub_once(cd, r"(?m)^functions\s*\n\{\n", STOP_FO)
     set_entry(os.path.join(d, "system", "seedParticlesDict"), "seed", str(s["seed"]))
     if not s["lub"]:
         sub_once(os.path.join(d, "constant", "demProperties"),
                  r"(?m)^(\s*lubrication\s+)\w+;", r"\1false;")
+    apply_sets(s, d)
     shutil.copytree(os.path.join(d, "0.orig"), os.path.join(d, "0"))
     run(["blockMesh"], d, "log.blockMesh")
+    if s["kind"] == "fed":
+        return "fed"
     # seedParticles where random insertion reaches cv, densePack above
     seeding = "seedParticles"
     if s["cv"] < SEED_LIMIT:
@@ -238,6 +325,59 @@ def read_stats(d):
         return base, slurryfoam.read_dat(path)
     except (OSError, ValueError):
         return base, {}
+
+
+FED_HOLD = 0.4     # [s] a fed channel's state held this long decides it
+FED_OUTLET = 0.02  # [m] the front within this of the outlet: arrived
+FED_WINDOW = 0.4   # [s] a fed channel's velocities: the last FED_WINDOW s
+FLOW_STATES = {0: "undecided", 1: "flowing", 2: "intermittent", 3: "clogged", 4: "stopped"}
+
+
+def read_flow_state(d):
+    """channelFlowState.dat of case d by column ({} without rows)"""
+    try:
+        return slurryfoam.read_dat(os.path.join(d, "postProcessing", "channelFlowState", "0",
+                                                "channelFlowState.dat"))
+    except (OSError, ValueError):
+        return {}
+
+
+def fed_measurements(d, stats):
+    """What a fed channel adds (channelFlowState's flowState dictionary, the
+    feed's last log line), and its outcome: the flow state at the end of the
+    run; flows = flowing with the front at the outlet (the reference's "able
+    to flow with a constant velocity" through the channel)"""
+    res = {}
+    fs = os.path.join(d, "postProcessing", "channelFlowState", "0", "flowState")
+    try:
+        state = slurryfoam.read_entry(fs, "state")
+        get = lambda k: float(slurryfoam.read_entry(fs, k))
+        res.update(flow_state=state, front_m=get("front"), travelled_m=get("travelled"),
+                   front_at_outlet_s=get("frontAtOutlet"), packs_formed=int(get("packsFormed")),
+                   front_restarts=int(get("frontRestarts")), clog_formed_s=get("clogFormed"),
+                   clog_from_m=get("clogFrom"), clog_to_m=get("clogTo"))
+    except (OSError, ValueError, KeyError) as e:
+        raise CaseError(f"no flow state of channelFlowState ({e})")
+    feed = ""
+    for name in ("log.slurryDemFoam", "log.slurryDemFoam.gz"):
+        p = os.path.join(d, name)
+        if os.path.isfile(p):
+            opener = gzip.open if name.endswith(".gz") else open
+            with opener(p, "rt", errors="replace") as f:
+                for line in f:
+                    if line.startswith("DEM feed:"):
+                        feed = line
+            break
+    m = re.search(r"fed cv ([-+0-9.eE]+)\), due .* blocked steps (\d+)", feed)
+    res["fed_cv"] = float(m.group(1)) if m else math.nan
+    res["blocked_steps"] = int(m.group(2)) if m else -1
+    arrived = res["travelled_m"] >= REF_LENGTH - FED_OUTLET
+    res["outcome"] = state
+    res["flows"] = state == "flowing" and arrived
+    res["clogged"] = state == "clogged"
+    if state == "clogged":
+        res["time_to_clog_s"] = res["clog_formed_s"]
+    return res
 
 
 def report_time(path):
@@ -317,7 +457,7 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
         raise CaseError(solver_error or "no channelStats rows")
     t = stats["time"]
     t_end = float(t[-1])
-    t_from = max(t_end - AVG_TIME, 0.0)
+    t_from = max(t_end - (FED_WINDOW if s["kind"] == "fed" else AVG_TIME), 0.0)
     sel = t > t_from - 1e-9
     w = {name: column[sel] for name, column in stats.items()}
     sand, fluid = w["sand"], w["fluid"]
@@ -343,7 +483,10 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
     if t_clog is None and Runner.jammed(base):
         res["time_to_clog_s"] = float(t[np.argmax(stats["sand"] < JAM_RATIO * np.maximum(stats["fluid"], 1e-30))])
         res["jammed"] = True
-    res.update(classify(res))
+    if s["kind"] == "fed":
+        res.update(fed_measurements(d, stats))
+    else:
+        res.update(classify(res))
     res["status"] = "ok" if solver_ok else "failed"
     res["error"] = solver_error
     return res
@@ -409,6 +552,9 @@ def classify(res):
       unsettled     none of these (still within 5 %, not yet steady)
     flows = flows at constant velocity, the reference's criterion: steady,
     accelerating (spinning up at endTime) or unsettled."""
+    if res.get("kind") == "fed":   # fed_measurements' flow state
+        return dict(outcome=res.get("outcome", "undecided"), clogged=bool(res.get("clogged")),
+                    flows=bool(res.get("flows")))
     def num(k):
         v = res.get(k)
         return float(v) if isinstance(v, (int, float)) else math.nan
@@ -508,7 +654,12 @@ class Runner:
             t_now = self.last_time(os.path.join(base, "channelStats.dat"))
             with self.lock:
                 self.progress[case_name(s)] = (t_now, s["endTime"])
-            if stopped or s["kind"] != "periodic":
+            if stopped or s["kind"] == "full":
+                continue
+            if s["kind"] == "fed":
+                if self.fed_decided(d):
+                    open(os.path.join(d, "STOP"), "w").close()
+                    stopped = True
                 continue
             t_s = report_time(os.path.join(base, "steadyState.dat"))
             if (t_s is not None and t_now >= max(t_s + AFTER_STEADY, MIN_TIME)) or self.jammed(base):
@@ -516,6 +667,26 @@ class Runner:
                 stopped = True
         log.close()
         return proc.returncode == 0, proc.returncode
+
+    @staticmethod
+    def fed_decided(d):
+        """A fed channel's flow state is decided (channelFlowState.dat, last
+        rows): clogged (state 3), stopped (4) for FED_HOLD s, or flowing (1)
+        for FED_HOLD s after the front reached the outlet"""
+        rows = read_flow_state(d)
+        if not rows or len(rows["time"]) < 2:
+            return False
+        t, state = rows["time"], rows["state"]
+        now = t[-1]
+        if state[-1] == 3:
+            return True
+        held = t >= now - FED_HOLD
+        if t[0] > now - FED_HOLD:
+            return False
+        if state[-1] == 4 and np.all(state[held] == 4):
+            return True
+        at_outlet = rows["travelled"] >= REF_LENGTH - FED_OUTLET
+        return bool(state[-1] == 1 and np.all(state[held] == 1) and np.all(at_outlet[held]))
 
     @staticmethod
     def jammed(base):
@@ -557,15 +728,17 @@ class LimitSearch:
     (seed 1) gets seeds 2 and 3, then `levels` bisections with 3 seeds; a
     cv whose clog fraction is below 1/2 counts as flowing"""
 
-    def __init__(self, W, cvs, levels, seeds=(1, 2, 3), dp=DP_LIMIT, end=None):
+    def __init__(self, W, cvs, levels, seeds=(1, 2, 3), dp=DP_LIMIT, end=None, kind="periodic",
+                 group="limit", sets=()):
         self.W, self.cvs, self.levels, self.seeds, self.dp, self.end = W, cvs, levels, seeds, dp, end
+        self.kind, self.group, self.sets = kind, group, tuple(sets)
         self.stage = "grid"
         self.level = 0
         self.done = False
         self.note = ""
 
     def spec(self, cv, seed):
-        return make_spec("periodic", self.W, self.dp, cv, seed, True, "limit", self.end)
+        return make_spec(self.kind, self.W, self.dp, cv, seed, True, self.group, self.end, self.sets)
 
     def clog_fraction(self, results, cv, seeds):
         out = []
@@ -647,9 +820,76 @@ class LimitSearch:
         return []
 
 
+FED_CV_GRID = [0.06, 0.10, 0.14, 0.18, 0.28, 0.39]
+FED_DP_CV = 0.10          # the fed channels' pressure sweep at this cv
+
+
+def protocol_plan():
+    """The reference's protocol (issue 14): 0.5 m channels of clear water
+    with sand fed at the inlet at cv. Per width: the clog limit at
+    DP_LIMIT (seed 1 over FED_CV_GRID, seeds 2 and 3 at the bracket, one
+    bisection with 3 seeds), and the velocities over the pressure range at
+    FED_DP_CV"""
+    specs, searches = [], []
+    for W in W_GRID:
+        search = LimitSearch(W, FED_CV_GRID, 1, kind="fed", group="fedlimit")
+        searches.append(search)
+        specs += [search.spec(cv, 1) for cv in FED_CV_GRID]   # the search starts from these
+        for dp in DP_GRID:
+            if dp != DP_LIMIT:
+                specs.append(make_spec("fed", W, dp, FED_DP_CV, 1, True, "fedgrid"))
+    return specs, searches
+
+
+# The reference's unknowns, one at a time from the tutorials' settings:
+# (label, dictionary overrides, bisection levels). The DEM substep follows
+# the stiffer contacts (the time-step guard's critical step: 3.85e-7 s at
+# 1e5 N/m, 1.84e-7 s for Hertz at 70 GPa and 1 m/s, against 1.2e-6 s).
+DEM = "constant/demProperties:"
+SENSITIVITY = [
+    ("tutorial settings", (), 1),
+    ("gravity none", ("constant/g:value=(0 0 0)",), 1),
+    ("gravity along the flow", ("constant/g:value=(9.81 0 0)",), 1),
+    ("apparent radius 1.1", (DEM + "apparentRadiusRatio=1.1",), 1),
+    ("apparent radius 1.25", (DEM + "apparentRadiusRatio=1.25",), 1),
+    ("apparent radius 1.5", (DEM + "apparentRadiusRatio=1.5",), 1),
+    ("pair lubrication radius: grain", (DEM + "contact/lubricationRadius=grain",), 1),
+    ("lubrication off", (DEM + "contact/lubrication=false",), 1),
+    ("friction 0.3", (DEM + "contact/frictionCoefficient=0.3",), 1),
+    ("friction 0.7", (DEM + "contact/frictionCoefficient=0.7",), 1),
+    ("noSlip walls (no wall law)", ("0.orig/U:boundaryField/walls/type=noSlip",), 1),
+    ("normal stiffness 1e5 N/m", (DEM + "contact/normalStiffness=1e5",
+                                  "constant/couplingProperties:nSubsteps=320"), 0),
+    ("Hertz (E 70 GPa)", (DEM + "contact/normalModel=hertz",
+                          "constant/couplingProperties:nSubsteps=660"), 0),
+]
+SENS_W = 2e-3
+SENS_CV_GRID = [0.10, 0.18, 0.28, 0.39, 0.49]
+SENS_DP = [100, 1000, 5000]   # the ratio's change with pressure, at cv 0.10
+
+
+def sensitivity_plan():
+    """Each unknown of SENSITIVITY on the W = SENS_W periodic segment: the
+    clog limit at DP_LIMIT (seed 1 over SENS_CV_GRID, 3 seeds at the
+    bracket, `levels` bisections) and the ratio at cv 0.10 over SENS_DP"""
+    specs, searches = [], []
+    for i, (label, sets, levels) in enumerate(SENSITIVITY):
+        group = f"sens{i:02d}"
+        search = LimitSearch(SENS_W, SENS_CV_GRID, levels, group=group, sets=sets)
+        searches.append(search)
+        specs += [search.spec(cv, 1) for cv in SENS_CV_GRID]
+        specs += [make_spec("periodic", SENS_W, dp, 0.10, 1, True, group, None, sets)
+                  for dp in SENS_DP if dp != DP_LIMIT]
+    return specs, searches
+
+
 def plan(mode):
     """(list of specs, list of LimitSearch) for a mode"""
     specs, searches = [], []
+    if mode == "protocol":
+        return protocol_plan()
+    if mode == "sensitivity":
+        return sensitivity_plan()
     if mode == "smoke":
         specs.append(make_spec("periodic", 2e-3, 1000, 0.10, 1, True, "smoke", 0.3))
         specs.append(make_spec("periodic", 4e-3, 1000, 0.28, 1, True, "smoke", 0.3))
@@ -681,8 +921,10 @@ def priority(s):
     next), the lowest and highest pressures, lubrication off, the full
     channels, the other pressures; longest first within a rank"""
     g = s["group"]
-    if g == "limit":
+    if g in ("limit", "fedlimit"):
         rank = 0
+    elif g.startswith("sens"):   # row by row, the limit first
+        rank = int(g[4:]) + (0.5 if s["dp"] != DP_LIMIT else 0.0)
     elif g == "grid":
         rank = 1 if s["dp"] == DP_LIMIT else 2 if s["dp"] in (min(DP_GRID), max(DP_GRID)) else 5
     else:
@@ -713,6 +955,8 @@ def write_csv(results, path):
                     v = "on" if r["lub"] else "off"
                 elif c in ("clogged", "flows"):
                     v = "" if c not in r else ("yes" if r[c] else "no")
+                elif c == "sets":
+                    v = ";".join(r.get("sets", []))
                 else:
                     v = r.get(c, "")
                 if isinstance(v, float):
@@ -731,13 +975,19 @@ def hms(s):
 
 def parse_custom(text):
     """-case kind=periodic,W=2,dp=1000,cv=0.1,seed=1,lub=1,end=0.3 (W in mm)"""
-    kv = dict(item.split("=", 1) for item in text.split(",") if item)
+    items = [item.split("=", 1) for item in text.split(",") if item]
+    sets = [v for k, v in items if k == "set"]
+    kv = {k: v for k, v in items if k != "set"}
+    known = {"kind", "W", "dp", "cv", "seed", "lub", "end", "group"}
     try:
+        if set(kv) - known:
+            raise ValueError(f"unknown key(s) {', '.join(sorted(set(kv) - known))}")
         return make_spec(kv.get("kind", "periodic"), float(kv["W"]) * 1e-3, float(kv["dp"]),
                          float(kv["cv"]), int(kv.get("seed", 1)), kv.get("lub", "1") in ("1", "on", "true"),
-                         kv.get("group", "custom"), float(kv["end"]) if "end" in kv else None)
+                         kv.get("group", "custom"), float(kv["end"]) if "end" in kv else None, sets)
     except (KeyError, ValueError) as e:
-        sys.exit(f"study: -case {text!r}: {e}; expected kind=periodic|full,W=<mm>,dp=<Pa>,cv=<0-1>[,seed=,lub=0|1,end=<s>]")
+        sys.exit(f"study: -case {text!r}: {e}; expected kind=periodic|full|fed,W=<mm>,dp=<Pa>,cv=<0-1>"
+                 "[,seed=,lub=0|1,end=<s>,set=<file>:<entry>=<value>...]")
 
 
 def main():
@@ -745,11 +995,20 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-smoke", action="store_true", help="two tiny cases (0.3 s each), outputs in work/smoke")
     ap.add_argument("-quick", action="store_true", help="3 cv x 3 dp x 2 W, one bisection, outputs in work/quick")
+    ap.add_argument("-protocol", action="store_true",
+                    help="the reference's protocol: sand fed into full 0.5 m channels (clog limit at "
+                         f"{DP_LIMIT} Pa with 3 seeds, velocities over {DP_GRID[0]}-{DP_GRID[-1]} Pa); "
+                         "outputs in tutorials/study/protocol")
+    ap.add_argument("-sensitivity", action="store_true",
+                    help="the reference's unknowns one at a time on the 2 mm segment (clog limit at "
+                         f"{DP_LIMIT} Pa with 3 seeds, the ratio at cv 0.10 over {SENS_DP[0]}-{SENS_DP[-1]} Pa); "
+                         "outputs in tutorials/study/sensitivity")
     ap.add_argument("-j", type=int, default=os.cpu_count() or 1, help="concurrent cases (default nproc)")
     ap.add_argument("-w", dest="work", help="work folder (default tutorials/study/work/<mode>)")
     ap.add_argument("-o", dest="out", help="CSV, plots and REPORT.md folder (default: tutorials/study for the full study, the work folder otherwise)")
     ap.add_argument("-case", action="append", default=[], metavar="SPEC",
-                    help="run these cases instead of a plan: kind=periodic,W=2,dp=1000,cv=0.1[,seed=1,lub=1,end=0.3]")
+                    help="run these cases instead of a plan: kind=periodic|full|fed,W=2,dp=1000,cv=0.1"
+                         "[,seed=1,lub=1,end=0.3,set=constant/g:value=(0 0 0)]")
     ap.add_argument("-retry-failed", action="store_true", help="run failed cases again")
     ap.add_argument("-rerun-other-builds", action="store_true",
                     help="run again the finished cases made by another solver build (column solver_build)")
@@ -757,9 +1016,11 @@ def main():
     ap.add_argument("-report-only", action="store_true", help="CSV, plots and report from the finished cases")
     ap.add_argument("-no-report", action="store_true", help="CSV only")
     a = ap.parse_args()
-    mode = "custom" if a.case else "smoke" if a.smoke else "quick" if a.quick else "full"
+    mode = ("custom" if a.case else "smoke" if a.smoke else "quick" if a.quick
+            else "protocol" if a.protocol else "sensitivity" if a.sensitivity else "full")
     work = os.path.abspath(a.work or os.path.join(HERE, "work", mode))
-    out = os.path.abspath(a.out or (HERE if mode == "full" else work))
+    out = os.path.abspath(a.out or (HERE if mode == "full" else os.path.join(HERE, mode)
+                                    if mode in ("protocol", "sensitivity") else work))
     os.makedirs(os.path.join(work, "cases"), exist_ok=True)
     os.makedirs(out, exist_ok=True)
     if a.case:
