@@ -1167,7 +1167,12 @@ def drop_test(work, out):
 def report(out, csv_path, mode, a, work):
     if a.no_report:
         return 0
-    cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode, work]
+    if mode == "protocol":
+        cmd = [sys.executable, os.path.join(HERE, "protocol.py"), csv_path, out, work]
+    elif mode == "sensitivity":
+        cmd = [sys.executable, os.path.join(HERE, "protocol.py"), "-sensitivity", csv_path, out]
+    else:
+        cmd = [sys.executable, os.path.join(HERE, "analyse.py"), csv_path, out, mode, work]
     return subprocess.run(cmd).returncode
 
 
