@@ -27,7 +27,7 @@ ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "
 sys.path.insert(0, HERE)
 from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
-                   FED_WINDOW, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
+                   FED_SHORT, FED_WINDOW, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
 
 def limits(rows, kind, dp=DP_LIMIT):
@@ -162,8 +162,10 @@ def report(rows, seg_rows, out, work):
       f"(within {FED_OUTLET * 1e3:g} mm); at most {fed_end_time(DP_LIMIT):g} s at {DP_LIMIT} Pa "
       f"({fed_end_time(100):g} s below 300 Pa, {fed_end_time(500):g} s below 800 Pa).")
     w("- **Flows** (the reference's \"able to flow with a constant velocity\"): flowing (two 0.2 s windows' "
-      "mean sand velocity within 2 %, no pack, no front stall) with the front at the outlet. A clog, a stop, "
-      "an intermittent flow or a front short of the outlet at the end is not flowing.")
+      "mean sand velocity within 2 %, no pack, no front stall) with the front at the outlet and the set cv "
+      f"fed (at least {FED_SHORT:g} of it). A clog, a stop, an intermittent flow, a front short of the outlet "
+      "at the end, or a feed blocked at the inlet so that the channel took less than that (*inlet-limited*: "
+      "the grains pile up behind the inlet, the channel carries the fed cv, not the set one) is not flowing.")
     w(f"- Velocities: `channelStats`' window 0.1-0.4 m, means over the last {FED_WINDOW:g} s.")
     w(f"- The clog limit: seed 1 over cv {', '.join(f'{c:g}' for c in FED_CV_GRID)} at {DP_LIMIT} Pa, seeds "
       "2 and 3 at the last flowing and the first non-flowing cv, then one bisection with 3 seeds; a cv flows "
@@ -207,7 +209,7 @@ def report(rows, seg_rows, out, work):
         clog = (f"{r['clog_from_m']:.3f}-{r['clog_to_m']:.3f} m at {r['clog_formed_s']:.2f} s"
                 if r["flow_state"] == "clogged" else "-")
         arr = f"{r['front_at_outlet_s']:.2f}" if r["front_at_outlet_s"] >= 0 else "-"
-        w(f"| {r['name']}{' ' + r['sets'] if r.get('sets') else ''} | {fmt(r['fed_cv'])} | {r['flow_state']} | "
+        w(f"| {r['name']}{' ' + r['sets'] if r.get('sets') else ''} | {fmt(r['fed_cv'])} | {r['outcome']} | "
           f"{'yes' if r['flowing'] else 'no'} | {r['front_m']:.3f} ({r['travelled_m']:.3f}) | {arr} | {clog} | "
           f"{fmt(r['sand_velocity'])} | {fmt(r['fluid_velocity'])} | {fmt(r['ratio'])} | "
           f"{int(r['blocked_steps'])} | {r['sim_time_s']:.2f} | {r['cpu_s']:.0f} |")

@@ -330,6 +330,7 @@ def read_stats(d):
 FED_HOLD = 0.4     # [s] a fed channel's state held this long decides it
 FED_OUTLET = 0.02  # [m] the front within this of the outlet: arrived
 FED_WINDOW = 0.4   # [s] a fed channel's velocities: the last FED_WINDOW s
+FED_SHORT = 0.9    # fed cv below this of the set one: the channel did not take it
 FLOW_STATES = {0: "undecided", 1: "flowing", 2: "intermittent", 3: "clogged", 4: "stopped"}
 
 
@@ -371,13 +372,24 @@ def fed_measurements(d, stats):
     m = re.search(r"fed cv ([-+0-9.eE]+)\), due .* blocked steps (\d+)", feed)
     res["fed_cv"] = float(m.group(1)) if m else math.nan
     res["blocked_steps"] = int(m.group(2)) if m else -1
-    arrived = res["travelled_m"] >= REF_LENGTH - FED_OUTLET
-    res["outcome"] = state
-    res["flows"] = state == "flowing" and arrived
-    res["clogged"] = state == "clogged"
     if state == "clogged":
         res["time_to_clog_s"] = res["clog_formed_s"]
     return res
+
+
+def fed_outcome(res):
+    """A fed channel's outcome: channelFlowState's state, except
+    "inlet-limited" when it flows but the feed delivered less than FED_SHORT
+    of the set cv (blocked at the inlet: the channel did not take the set
+    concentration). flows = flowing, the front at the outlet, and the set cv
+    fed (the reference's "able to flow with a constant velocity")."""
+    state = res.get("flow_state", "undecided")
+    arrived = res.get("travelled_m", 0.0) >= REF_LENGTH - FED_OUTLET
+    fed = res.get("fed_cv", math.nan)
+    short = not (fed >= FED_SHORT * res["cv"])
+    outcome = "inlet-limited" if state == "flowing" and short else state
+    return dict(outcome=outcome, clogged=state == "clogged",
+                flows=state == "flowing" and arrived and not short)
 
 
 def report_time(path):
@@ -485,8 +497,7 @@ def analyse_case(s, d, seeding, wall, loads, solver_ok, returncode):
         res["jammed"] = True
     if s["kind"] == "fed":
         res.update(fed_measurements(d, stats))
-    else:
-        res.update(classify(res))
+    res.update(classify(res))
     res["status"] = "ok" if solver_ok else "failed"
     res["error"] = solver_error
     return res
@@ -552,9 +563,8 @@ def classify(res):
       unsettled     none of these (still within 5 %, not yet steady)
     flows = flows at constant velocity, the reference's criterion: steady,
     accelerating (spinning up at endTime) or unsettled."""
-    if res.get("kind") == "fed":   # fed_measurements' flow state
-        return dict(outcome=res.get("outcome", "undecided"), clogged=bool(res.get("clogged")),
-                    flows=bool(res.get("flows")))
+    if res.get("kind") == "fed":
+        return fed_outcome(res)
     def num(k):
         v = res.get(k)
         return float(v) if isinstance(v, (int, float)) else math.nan
