@@ -197,19 +197,23 @@ def report(rows, seg_rows, out, work):
     w("")
     w("## Every fed case")
     w("")
-    w("| case | fed cv | state | flows | front m (travelled) | front at outlet s | clog | sand m/s | "
+    w("`fed cv`: the feed's grains over the inflow since t = 0; `cv in window`: the cv measured in 0.1-0.4 m "
+      "over the last 0.4 s (above the fed one where the sand is slower than the water: a flux cv u_f carried at "
+      "u_s holds about cv u_f / u_s).")
+    w("")
+    w("| case | fed cv | cv in window | state | flows | front m (travelled) | front at outlet s | clog | sand m/s | "
       "fluid m/s | ratio | blocked steps | simulated s | CPU s |")
-    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in sorted(rows, key=lambda r: (r["W_mm"], r["dp_Pa"], r["cv"], r["seed"])):
         if r["kind"] != "fed":
             continue
         if not r["ok"]:
-            w(f"| {r['name']} | - | {r['status']}: {r['error'][:80]} | | | | | | | | | | |")
+            w(f"| {r['name']} | - | - | {r['status']}: {r['error'][:80]} | | | | | | | | | | |")
             continue
         clog = (f"{r['clog_from_m']:.3f}-{r['clog_to_m']:.3f} m at {r['clog_formed_s']:.2f} s"
                 if r["flow_state"] == "clogged" else "-")
         arr = f"{r['front_at_outlet_s']:.2f}" if r["front_at_outlet_s"] >= 0 else "-"
-        w(f"| {r['name']}{' ' + r['sets'] if r.get('sets') else ''} | {fmt(r['fed_cv'])} | {r['outcome']} | "
+        w(f"| {r['name']}{' ' + r['sets'] if r.get('sets') else ''} | {fmt(r['fed_cv'])} | {fmt(r['cv_measured'])} | {r['outcome']} | "
           f"{'yes' if r['flowing'] else 'no'} | {r['front_m']:.3f} ({r['travelled_m']:.3f}) | {arr} | {clog} | "
           f"{fmt(r['sand_velocity'])} | {fmt(r['fluid_velocity'])} | {fmt(r['ratio'])} | "
           f"{int(r['blocked_steps'])} | {r['sim_time_s']:.2f} | {r['cpu_s']:.0f} |")
