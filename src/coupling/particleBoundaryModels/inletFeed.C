@@ -67,18 +67,40 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     seed_(1),
     insertionLength_(0),
     maxAttempts_(100),
+    packed_(false),
+    templateLength_(0),
+    inward_(Zero),
+    across1_(Zero),
+    across2_(Zero),
+    corner_(Zero),
+    area_(0),
     setVolume_(0),
     inflowVolume_(0),
     fedVolume_(0),
     pendingVolume_(0),
     nextDiameter_(0),
     blockedSteps_(0),
+    framePhase_(0),
+    templateGrains_(0),
     lastFed_(0),
     lastInflow_(0),
     lastRamp_(0)
 {
     checkKeywords(coeffs, {"inletPatch", "concentration", "startTime", "ramp", "rampCoeffs",
-        "velocity", "diameter", "seed", "insertionLength", "maxAttempts"});
+        "velocity", "diameter", "seed", "insertionLength", "maxAttempts", "placement",
+        "templateLength"});
+    packed_ = readChoice(coeffs, "placement", "random", {"random", "packed"}) == "packed";
+    // The keywords of the other placement would be ignored: refused
+    for (const word& key : packed_ ? wordList{"insertionLength", "maxAttempts"} : wordList{"templateLength"})
+    {
+        if (coeffs.found(key))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "keyword " << key << " in " << coeffs.name() << " applies to placement "
+                << (packed_ ? "random" : "packed") << " only; placement is "
+                << (packed_ ? "packed" : "random") << exit(FatalIOError);
+        }
+    }
     inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
     concentration_ = readRequiredScalar(coeffs, "concentration", 0, 0.6, true, false,
         "volumetric concentration of the incoming slurry; 2D: sphere volume over slab volume");
@@ -96,6 +118,9 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
         true, false, "m, depth of the insertion zone behind the inlet");
     maxAttempts_ = label(readScalar(coeffs, "maxAttempts", 100, 1, 1e6, false, false,
         "positions tried per grain and step"));
+    templateLength_ = readScalar(coeffs, "templateLength", 20*diameter_.maxDiameter(),
+        4*diameter_.maxDiameter(), GREAT, false, false,
+        "m, least length of the packed template along the flow, 4 largest diameters at least");
 
     gatherInlet();
     if (givenVelocity_)
@@ -110,8 +135,16 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
                 << " mesh there (-velocity.Sf > 0)" << exit(FatalIOError);
         }
     }
-    Random rnd(seed_);
-    nextDiameter_ = diameter_.sample(rnd);
+    if (packed_)
+    {
+        makeTemplate();
+        nextDiameter_ = template_->grains()[0].d;
+    }
+    else
+    {
+        Random rnd(seed_);
+        nextDiameter_ = diameter_.sample(rnd);
+    }
 
     Info<< "particleBoundaryModel feed: cv " << concentration_ << " of the incoming slurry"
         << " (sphere volume over " << (mesh_.nSolutionD() == 2 ? "slab" : "mixture")
@@ -243,6 +276,161 @@ Foam::point Foam::slurry::particleBoundaryModels::inletFeed::candidate
 }
 
 
+Foam::label Foam::slurry::particleBoundaryModels::inletFeed::placer
+(
+    cloudAccess& cloud, const point& x, const scalar r, label& celli
+) const
+{
+    const bool par = cloud.parallel();
+    celli = cloud.locate(x);
+    const bool free = celli >= 0 && cloud.wallDistance(x) >= r
+        && !cloud.overlapsParticle(x, r, par);
+    label placedBy = free ? Pstream::myProcNo() : labelMax;
+    if (par) reduce(placedBy, minOp<label>());
+    return placedBy;
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::add
+(
+    cloudAccess& cloud, const label placedBy, const point& x, const label celli,
+    const scalar d
+)
+{
+    const label id = cloud.newId();
+    if (placedBy == Pstream::myProcNo())
+    {
+        const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+        cloud.addParticle(id, x, givenVelocity_ ? velocity_ : U[celli], 0.5*d);
+        ++nInjected_;
+    }
+    ++lastFed_;
+    const scalar V = grainVolume(d);
+    pendingVolume_ -= V;
+    fedVolume_ += V;
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::makeTemplate()
+{
+    const word& name = mesh_.boundaryMesh()[inletPatch_].name();
+    // A plane inlet: one normal, every vertex on the plane
+    const vector nOut = faceAreas_[0]/mag(faceAreas_[0]);
+    area_ = 0;
+    forAll(faceAreas_, k)
+    {
+        area_ += mag(faceAreas_[k]);
+        if ((faceAreas_[k]/mag(faceAreas_[k]) & nOut) < 1 - 1e-9)
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "placement packed in " << coeffs_.name() << " needs a plane inlet: the faces"
+                << " of patch " << name << " do not share one normal" << exit(FatalIOError);
+        }
+    }
+    inward_ = -nOut;
+    if (mesh_.nSolutionD() == 2)
+    {
+        // Across the slot in its plane; the height is the slab's depth
+        const Vector<label>& D = mesh_.solutionD();
+        vector empty(Zero);
+        for (direction k = 0; k < 3; ++k) if (D[k] < 0) empty[k] = 1;
+        across1_ = inward_ ^ empty;
+        across2_ = empty;
+    }
+    else
+    {
+        // The axis least aligned with the normal gives the first direction
+        direction a = 0;
+        for (direction k = 1; k < 3; ++k) if (mag(inward_[k]) < mag(inward_[a])) a = k;
+        vector e(Zero);
+        e[a] = 1;
+        across1_ = e ^ inward_;
+    }
+    across1_ /= mag(across1_);
+    if (mesh_.nSolutionD() == 3) across2_ = inward_ ^ across1_;
+    scalar lo1 = GREAT, hi1 = -GREAT, lo2 = GREAT, hi2 = -GREAT, plane = 0;
+    for (const triangle& tri : triangles_)
+    {
+        for (const point& p : {tri.a, tri.b, tri.c})
+        {
+            lo1 = min(lo1, p & across1_); hi1 = max(hi1, p & across1_);
+            lo2 = min(lo2, p & across2_); hi2 = max(hi2, p & across2_);
+        }
+    }
+    const point& p0 = triangles_[0].a;
+    plane = p0 & inward_;
+    const scalar width = hi1 - lo1, height = hi2 - lo2;
+    bool flat = true;
+    for (const triangle& tri : triangles_)
+    {
+        for (const point& p : {tri.a, tri.b, tri.c}) flat = flat && mag((p & inward_) - plane) <= 1e-9*width;
+    }
+    if (!flat || mag(area_ - width*height) > 1e-6*area_)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "placement packed in " << coeffs_.name() << " needs a plane, rectangular inlet"
+            << " (the template is a box of its cross-section): patch " << name << " is "
+            << (flat ? "not a rectangle (area " : "not plane (area ") << area_
+            << " m2, bounding rectangle " << width << " x " << height << " m)"
+            << exit(FatalIOError);
+    }
+    corner_ = plane*inward_ + lo1*across1_ + lo2*across2_;
+
+    template_.reset
+    (
+        new feedTemplate
+        (
+            coeffs_, diameter_, seed_, concentration_, width, height, mesh_.nSolutionD(),
+            templateLength_
+        )
+    );
+    const feedTemplate& tp = template_();
+    Info<< "particleBoundaryModel feed, placement packed: a template of " << tp.size()
+        << " grains, " << tp.length() << " m long (periodic) x the inlet's " << width << " x "
+        << height << " m, packing fraction " << tp.packingFraction()
+        << (mesh_.nSolutionD() == 2 ? " (the discs' area)" : " (volume)")
+        << ", no overlap after " << tp.sweeps() << " relaxation sweeps with the radii at "
+        << tp.inflate() << " times their size (the clearance); advected at the"
+        << " mixture's speed, each grain entering whole (the template " << tp.lead()
+        << " m + the largest radius behind the inlet)" << nl;
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::injectPacked
+(
+    cloudAccess& cloud, const scalar advance
+)
+{
+    framePhase_ += advance;
+    const feedTemplate& tp = template_();
+    const List<feedTemplate::grain>& g = tp.grains();
+    const scalar depth0 = 0.5*diameter_.maxDiameter() + tp.lead();
+    while (true)
+    {
+        // The next grain in the order of entry: period k, grain j
+        const label k = templateGrains_/tp.size(), j = templateGrains_ % tp.size();
+        const scalar start = k*tp.length();
+        if (framePhase_ < start + g[j].entry) break;
+        const scalar r = 0.5*g[j].d;
+        point x = corner_ + (depth0 + framePhase_ - start - g[j].s)*inward_
+            + g[j].y*across1_ + g[j].z*across2_;
+        if (cloud.dimension() == 2) x.z() = cloud.zMid();
+        label celli = -1;
+        const label placedBy = placer(cloud, x, r, celli);
+        if (placedBy == labelMax)
+        {
+            // It waits at its place: the template stands still this step
+            ++blockedSteps_;
+            framePhase_ -= advance;
+            break;
+        }
+        add(cloud, placedBy, x, celli, g[j].d);
+        ++templateGrains_;
+        nextDiameter_ = g[templateGrains_ % tp.size()].d;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::slurry::particleBoundaryModels::inletFeed::inject(cloudAccess& cloud)
@@ -279,13 +467,16 @@ void Foam::slurry::particleBoundaryModels::inletFeed::inject(cloudAccess& cloud)
     setVolume_ += due;
     inflowVolume_ += Q*dtFed;
     pendingVolume_ += due;
+    if (packed_)
+    {
+        // (due/(cv A): the template moves at ramp x the mixture's speed)
+        injectPacked(cloud, lastRamp_*Q*dtFed/area_);
+        return;
+    }
 
     // The same numbers on every processor, and again after a restart
     Random rnd(seed_ + time.timeIndex());
-    const bool par = cloud.parallel();
-    const label me = Pstream::myProcNo();
     const label dim = cloud.dimension();
-    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
     while (pendingVolume_ >= 0.5*grainVolume(nextDiameter_))
     {
         const scalar r = 0.5*nextDiameter_;
@@ -296,27 +487,14 @@ void Foam::slurry::particleBoundaryModels::inletFeed::inject(cloudAccess& cloud)
         {
             x = candidate(rnd, cdf, r);
             if (dim == 2) x.z() = cloud.zMid();
-            celli = cloud.locate(x);
-            const bool free = celli >= 0 && cloud.wallDistance(x) >= r
-                && !cloud.overlapsParticle(x, r, par);
-            placedBy = free ? me : labelMax;
-            if (par) reduce(placedBy, minOp<label>());
+            placedBy = placer(cloud, x, r, celli);
         }
         if (placedBy == labelMax)
         {
             ++blockedSteps_;
             break;
         }
-        const label id = cloud.newId();
-        if (placedBy == me)
-        {
-            cloud.addParticle(id, x, givenVelocity_ ? velocity_ : U[celli], r);
-            ++nInjected_;
-        }
-        ++lastFed_;
-        const scalar V = grainVolume(nextDiameter_);
-        pendingVolume_ -= V;
-        fedVolume_ += V;
+        add(cloud, placedBy, x, celli, nextDiameter_);
         nextDiameter_ = diameter_.sample(rnd);
     }
 }
@@ -337,6 +515,19 @@ void Foam::slurry::particleBoundaryModels::inletFeed::readState
     pendingVolume_ = s.get<scalar>("pendingVolume");
     nextDiameter_ = s.get<scalar>("nextDiameter");
     blockedSteps_ = s.get<label>("blockedSteps");
+    if (packed_ != s.found("framePhase"))
+    {
+        FatalIOErrorInFunction(s)
+            << "feedState in " << file.name() << " was written with placement "
+            << (packed_ ? "random" : "packed") << "; " << coeffs_.name() << " sets placement "
+            << (packed_ ? "packed" : "random") << ": a restart continues with the placement"
+            << " it was written with" << exit(FatalIOError);
+    }
+    if (packed_)
+    {
+        framePhase_ = s.get<scalar>("framePhase");
+        templateGrains_ = s.get<label>("templateGrains");
+    }
 }
 
 
@@ -361,6 +552,11 @@ void Foam::slurry::particleBoundaryModels::inletFeed::writeState(Ostream& os) co
     os.writeEntry("pendingVolume", pendingVolume_);
     os.writeEntry("nextDiameter", nextDiameter_);
     os.writeEntry("blockedSteps", blockedSteps_);
+    if (packed_)
+    {
+        os.writeEntry("framePhase", framePhase_);
+        os.writeEntry("templateGrains", templateGrains_);
+    }
     os.endBlock();
 }
 
@@ -373,5 +569,10 @@ Foam::string Foam::slurry::particleBoundaryModels::inletFeed::report() const
         << " m3 of set " << setVolume_ << " m3 (inflow " << inflowVolume_ << " m3, fed cv "
         << (inflowVolume_ > 0 ? fedVolume_/inflowVolume_ : 0) << "), due "
         << pendingVolume_ << " m3, blocked steps " << blockedSteps_;
+    if (packed_)
+    {
+        // The length the template stood still in blocked steps
+        os  << ", template held back " << setVolume_/(concentration_*area_) - framePhase_ << " m";
+    }
     return os.str();
 }

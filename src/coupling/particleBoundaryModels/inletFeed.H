@@ -23,13 +23,20 @@ Description
             diameter        { type fixed; value 0.6e-3; }  // as seedParticles:
                                         // fixed | uniform | normal
             seed            1;          // random positions and sizes, >= 0
+            placement       random;     // random (default) | packed
+            // placement random only:
             insertionLength 1.2e-3;     // [m] depth of the zone behind the
                                         // inlet where grains are placed,
                                         // default 2 largest diameters
             maxAttempts     100;        // positions tried per grain and
                                         // step, [1, 1e6]
+            // placement packed only:
+            templateLength  12e-3;      // [m] least length of the template
+                                        // along the flow, default 20
+                                        // largest diameters, >= 4 of them
         }
     \endverbatim
+    A keyword of the other placement is refused.
 
     The concentration is that of the incoming mixture: solid volume over
     mixture volume, the grains moving with the mixture. In a 2D run the
@@ -59,7 +66,48 @@ Description
     in part of the steps, which the log shows (blocked steps, the due
     volume, fed against set volume). Measured on a 20 mm segment of the
     2 mm channel with cv 0.45 set: cv 0.25 fed over 0.15 s, 1105 of 1250
-    steps blocked. A denser feed needs an ordered or relaxed insertion.
+    steps blocked.
+
+    placement packed: the grains come from a template (feedTemplate.H),
+    made once at start: an overlap-free random pack of grains drawn from
+    diameter at exactly the set cv in a box of the inlet's cross-section
+    (2D: width x slab depth, the grains in the mid-plane) and at least
+    templateLength long, periodic along the flow, made by relaxation of
+    overlapping random centres, the side walls respected, deterministic for
+    the seed. The template is advected into the mesh along the inlet's
+    inward normal at ramp(t) Q/A, the mixture's mean speed (Q the inflow as
+    above, A the inlet's area); its copies follow one another with its
+    period. A template grain enters when the set volume reaches the volume
+    of the template grains ahead of it plus half its own (so the fed volume
+    stays within half a grain of the set one, as with random), at its
+    place in the advected template, which lies lead + the largest radius
+    deeper than the inlet (lead: the most a grain's entry runs ahead of its
+    place), so every grain enters whole. It is inserted if it lies in the
+    mesh, its radius from the walls, and overlaps no grain already inside
+    (ghosts included); otherwise it waits, and the template stands still
+    in that step (its advance of the step is taken back: the waiting grain
+    is tried at the same place in the next step), and so do the grains
+    behind it: the volume stays due, the step is counted blocked, and the
+    log's "template held back" gives the length lost. Grains that move on
+    at the template's speed never stop the next ones, as the template is
+    overlap-free across its period. The inlet must be plane and
+    rectangular (a slot in 2D, a duct in 3D); otherwise the run stops.
+
+    Limit of packed: the template's packing fraction (2D: the discs' area
+    over width x length; 3D: the volume fraction) at most 0.72 in 2D, 0.55
+    in 3D; a concentration beyond it stops at read time naming the valid
+    range: in the slab convention cv = (2/3) fraction <d^3>/(<d^2> D), cv
+    0.48 for grains as thick as the slab (0.6 mm in 0.6 mm: the 2 mm and
+    4 mm channels). Measured on the 20 mm segment of tests/cases/feed over
+    0.06 s (500 steps): cv 0.40 set with velocity (0.3 0 0) (the water
+    carries the grains off faster, the downstream is free): cv 0.3979 fed,
+    2 steps blocked (tests/cases/feed/run -m packedVolume); cv 0.30 set at
+    the fluid's velocity (the grains slow to about half the mixture's speed
+    after the inlet): random blocked in 379 steps, fed cv 0.273; packed in
+    68, fed cv 0.248 (-m packedBlocked). Where the downstream is slower
+    than the mixture no feed can deliver the set cv (the channel would
+    hold cv u_f/u_s); random then crowds the insertion zone beyond the
+    template's cv and packed waits, as it does not compress the template.
 
     Random numbers are drawn from a generator seeded with seed + the time
     index at every step: a restart continues the same sequence and every
@@ -68,12 +116,19 @@ Description
     each candidate position, the lowest rank that holds it and finds it
     free adds the grain (one reduction per attempt).
 
+    placement packed draws no numbers after the template's; every processor
+    makes the same template and tests each grain as above.
+
     The particles file keeps the state for a restart: statistics/fed (the
     grains fed) and feedState { setVolume inflowVolume fedVolume
-    pendingVolume nextDiameter blockedSteps }.
+    pendingVolume nextDiameter blockedSteps }, with placement packed also
+    framePhase (the template's travel) and templateGrains (the template
+    grains entered); the template is made again from the seed. A restart
+    with the other placement is refused.
 
 SourceFiles
     inletFeed.C
+    feedTemplate.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,6 +137,7 @@ SourceFiles
 
 #include "particleBoundaryModel.H"
 #include "diameterDistribution.H"
+#include "feedTemplate.H"
 #include "Function1.H"
 #include "Random.H"
 
@@ -118,6 +174,21 @@ class inletFeed
     label seed_;
     scalar insertionLength_;
     label maxAttempts_;
+    //- placement packed (else random)
+    bool packed_;
+    scalar templateLength_;
+
+    // placement packed: the template and the inlet's frame
+
+        autoPtr<feedTemplate> template_;
+        //- Inward unit normal of the (plane) inlet, the directions across
+        vector inward_;
+        vector across1_;
+        vector across2_;
+        //- The inlet's corner: the template's front line starts there
+        point corner_;
+        //- Inlet area [m2]
+        scalar area_;
 
     //- Inlet faces sorted by centre: area vectors, their triangles, and
     //  for each face its processor and local index
@@ -141,6 +212,11 @@ class inletFeed
         scalar nextDiameter_;
         //- Steps in which a grain found no place
         label blockedSteps_;
+        //- placement packed: the template's travel [m] (the set volume
+        //  over cv A, less the steps held back when blocked) and the
+        //  template grains entered since the start
+        scalar framePhase_;
+        label templateGrains_;
         //- Grains fed and the mixture inflow [m3/s] of the last step, all
         //  processors, and the ramp's value
         label lastFed_;
@@ -153,6 +229,18 @@ class inletFeed
     scalarField faceInflow() const;
     //- A random position for a grain of radius r
     point candidate(Random& rnd, const scalarField& cdf, scalar r) const;
+    //- Which processor adds a grain of radius r at x: the lowest that
+    //  holds it (cell celli) and finds it free, labelMax if none
+    //  (parallel: collective)
+    label placer(cloudAccess& cloud, const point& x, scalar r, label& celli) const;
+    //- Add the grain (diameter d) placer chose, and count it
+    void add(cloudAccess& cloud, label placedBy, const point& x, label celli, scalar d);
+    //- placement packed: the inlet's frame (plane, rectangular) and the
+    //  template
+    void makeTemplate();
+    //- placement packed: the template grains due after the frame moved
+    //  by advance [m] in this step
+    void injectPacked(cloudAccess& cloud, scalar advance);
 
 public:
 
