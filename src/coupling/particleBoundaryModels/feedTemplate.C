@@ -23,7 +23,7 @@ const label growSweeps = 2000;
 const label maxGrains = 1000;
 // Packing fraction of the inflated radii, and the largest inflation
 const scalar clearFraction = 0.70;
-const scalar maxInflate = 1.1;
+const scalar maxInflate = 1.25;
 
 struct box
 {
@@ -171,15 +171,16 @@ Foam::slurry::particleBoundaryModels::feedTemplate::feedTemplate
     }
     // The clearance: the radii inflated (up to packing fraction
     // clearFraction) so that every pair and wall keeps a gap; if that pack
-    // is not reached, again from the same centres without it
+    // is not reached, again from the same centres with half the clearance,
+    // a quarter, none
     const List<grain> start(grains_);
     const scalar clear = packingFraction_ < clearFraction
         ? min(std::pow(clearFraction/packingFraction_, 1.0/dim), maxInflate) : scalar(1);
     bool done = false;
-    for (const scalar f : {clear, scalar(1)})
+    for (const scalar share : {1.0, 0.5, 0.25, 0.0})
     {
-        if (done || (f == 1 && clear == 1)) break;
-        inflate_ = f;
+        if (done || (share < 1 && clear == 1)) break;
+        inflate_ = 1 + share*(clear - 1);
         grains_ = start;
         const box b{length_, width, height, dim == 3, inflate_};
         for (sweeps_ = 1; sweeps_ <= maxSweeps && !done; ++sweeps_)

@@ -27,11 +27,11 @@ Description
     a few tens to hundreds of grains.
 
     The clearance: the radii are relaxed inflated, by the factor that
-    brings the packing fraction to 0.70 (1 above it), 1.1 at most, so that
-    every pair and every wall keeps a gap (in the 2 mm channel 10 % of the
-    radii sum at cv 0.30, 8 % at 0.40, 1.8 % at 0.45; if that pack is not
-    reached, the relaxation starts again from the same centres without
-    it): relaxation alone stops as soon as no pair
+    brings the packing fraction to 0.70 (1 above it), 1.25 at most, so
+    that every pair and every wall keeps a gap (in the 2 mm channel 25 % of
+    the radii sum at cv 0.30, 8 % at 0.40, 1.8 % at 0.45; if that pack is
+    not reached, the relaxation starts again from the same centres with
+    half the clearance, a quarter, none): relaxation alone stops as soon as no pair
     overlaps and leaves most grains touching, and the least lag of a grain
     that entered (the wall's lubrication and friction slow a grain placed
     against it) would then block the one behind it.
