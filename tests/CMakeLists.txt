@@ -92,12 +92,13 @@ slurry_case_test(feed_restart_exact          feed/run -m restart)
 # placement packed (the relaxed template advected through the inlet): cv
 # 0.40 fed within 3 % with the downstream free, no insertion overlap;
 # blocked in under a third of random's steps at cv 0.30; the same counts
-# serial and parallel; a restart continues it exactly (bad settings: in
-# feed_bad_settings)
+# serial and parallel; a restart continues it exactly; in a 3D duct cv 0.30
+# fed within 3 % and cv 0.5 refused (bad settings: in feed_bad_settings)
 slurry_case_test(feed_packed_cv040_fed       feed/run -m packedVolume)
 slurry_case_test(feed_packed_fewer_blocked   feed/run -m packedBlocked)
 slurry_case_test(feed_parallel_counts_packed feed/run -m parallel -p packed)
 slurry_case_test(feed_restart_exact_packed   feed/run -m restart -p packed)
+slurry_case_test(feed_packed_3D_duct         feed/run -m packed3D)
 
 # seedParticles: cv, overlaps, walls, reproducibility, refusal (tutorials/channel2mm mesh)
 slurry_case_test(seed_channel2mm_cv014           seedParticles/run -c 0.14)

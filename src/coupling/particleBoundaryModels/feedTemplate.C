@@ -21,8 +21,9 @@ const scalar checkGap = 1e-9;
 const label maxSweeps = 20000;
 const label growSweeps = 2000;
 const label maxGrains = 1000;
-// Packing fraction of the inflated radii, and the largest inflation
-const scalar clearFraction = 0.70;
+// Packing fraction of the inflated radii (2D, 3D), and the largest
+// inflation
+const scalar clearFraction[2] = {0.70, 0.45};
 const scalar maxInflate = 1.25;
 
 struct box
@@ -174,8 +175,9 @@ Foam::slurry::particleBoundaryModels::feedTemplate::feedTemplate
     // is not reached, again from the same centres with half the clearance,
     // a quarter, none
     const List<grain> start(grains_);
-    const scalar clear = packingFraction_ < clearFraction
-        ? min(std::pow(clearFraction/packingFraction_, 1.0/dim), maxInflate) : scalar(1);
+    const scalar fClear = clearFraction[dim == 3];
+    const scalar clear = packingFraction_ < fClear
+        ? min(std::pow(fClear/packingFraction_, 1.0/dim), maxInflate) : scalar(1);
     bool done = false;
     for (const scalar share : {1.0, 0.5, 0.25, 0.0})
     {

@@ -27,7 +27,8 @@ Description
     a few tens to hundreds of grains.
 
     The clearance: the radii are relaxed inflated, by the factor that
-    brings the packing fraction to 0.70 (1 above it), 1.25 at most, so
+    brings the packing fraction to 0.70 in 2D, 0.45 in 3D (1 above it),
+    1.25 at most, so
     that every pair and every wall keeps a gap (in the 2 mm channel 25 % of
     the radii sum at cv 0.30, 8 % at 0.40, 1.8 % at 0.45; if that pack is
     not reached, the relaxation starts again from the same centres with
@@ -39,8 +40,10 @@ Description
     The limit: packing fraction (2D: the discs' area over width x length;
     3D: the spheres' volume fraction) at most maxPackingFraction(dim), 0.72
     in 2D (relaxed random discs in a slot of 3.3 to 6.7 diameters: 20 of 20
-    seeds converged at 0.72, 17 of 20 at 0.735, 2 of 10 at 0.75) and 0.55
-    in 3D (below random close packing, 0.64). In the slab convention of a
+    seeds converged at 0.72, 17 of 20 at 0.735, 2 of 10 at 0.75) and 0.48
+    in 3D (a duct of 3.3 x 3.3 diameters: 5 of 5 seeds at 0.48, 2 of 3
+    failed at 0.52 and at 0.55; random close packing is 0.64). In the slab
+    convention of a
     2D run (sphere volume over slab volume, depth D) cv = (2/3) fraction
     <d^3>/(<d^2> D): cv 0.48 for grains as thick as the slab.
 
@@ -102,7 +105,7 @@ public:
     //- The densest packing fraction the relaxation is trusted to reach
     static scalar maxPackingFraction(const label dim)
     {
-        return dim == 2 ? 0.72 : 0.55;
+        return dim == 2 ? 0.72 : 0.48;
     }
 
     //- The pack for concentration cv through a cross-section of area A

@@ -94,7 +94,7 @@ Description
     rectangular (a slot in 2D, a duct in 3D); otherwise the run stops.
 
     Limit of packed: the template's packing fraction (2D: the discs' area
-    over width x length; 3D: the volume fraction) at most 0.72 in 2D, 0.55
+    over width x length; 3D: the volume fraction) at most 0.72 in 2D, 0.48
     in 3D; a concentration beyond it stops at read time naming the valid
     range: in the slab convention cv = (2/3) fraction <d^3>/(<d^2> D), cv
     0.48 for grains as thick as the slab (0.6 mm in 0.6 mm: the 2 mm and
