@@ -348,7 +348,7 @@ void Foam::slurry::particleBoundaryModels::inletFeed::makeTemplate()
     }
     across1_ /= mag(across1_);
     if (mesh_.nSolutionD() == 3) across2_ = inward_ ^ across1_;
-    scalar lo1 = GREAT, hi1 = -GREAT, lo2 = GREAT, hi2 = -GREAT, plane = 0;
+    scalar lo1 = GREAT, hi1 = -GREAT, lo2 = GREAT, hi2 = -GREAT;
     for (const triangle& tri : triangles_)
     {
         for (const point& p : {tri.a, tri.b, tri.c})
@@ -357,13 +357,15 @@ void Foam::slurry::particleBoundaryModels::inletFeed::makeTemplate()
             lo2 = min(lo2, p & across2_); hi2 = max(hi2, p & across2_);
         }
     }
-    const point& p0 = triangles_[0].a;
-    plane = p0 & inward_;
+    const scalar plane = triangles_[0].a & inward_;
     const scalar width = hi1 - lo1, height = hi2 - lo2;
     bool flat = true;
     for (const triangle& tri : triangles_)
     {
-        for (const point& p : {tri.a, tri.b, tri.c}) flat = flat && mag((p & inward_) - plane) <= 1e-9*width;
+        for (const point& p : {tri.a, tri.b, tri.c})
+        {
+            flat = flat && mag((p & inward_) - plane) <= 1e-9*width;
+        }
     }
     if (!flat || mag(area_ - width*height) > 1e-6*area_)
     {
