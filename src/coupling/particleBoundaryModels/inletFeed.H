@@ -108,6 +108,10 @@ Description
     than the mixture no feed can deliver the set cv (the channel would
     hold cv u_f/u_s); random then crowds the insertion zone beyond the
     template's cv and packed waits, as it does not compress the template.
+    The full 2 mm channel at cv 0.30 and 0.40 (random blocked in 10970 and
+    11046 of 12500 steps, packed in 3474 and 5267; packed brings 3-4 %
+    more grains at a lower fed cv of a faster inflow):
+    tutorials/channel2mmFeed/README.md.
 
     Random numbers are drawn from a generator seeded with seed + the time
     index at every step: a restart continues the same sequence and every
