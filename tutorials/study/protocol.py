@@ -167,7 +167,8 @@ def report(rows, seg_rows, out, work):
       "at the end, or a feed blocked at the inlet so that the channel took less than that (*inlet-limited*: "
       "the grains pile up behind the inlet, the channel carries the fed cv, not the set one) is not flowing.")
     w(f"- Velocities: `channelStats`' window 0.1-0.4 m, means over the last {FED_WINDOW:g} s.")
-    w(f"- The clog limit: seed 1 over cv {', '.join(f'{c:g}' for c in FED_CV_GRID)} at {DP_LIMIT} Pa, seeds "
+    grid = "; ".join(f"{W * 1e3:g} mm: {', '.join(f'{c:g}' for c in cvs)}" for W, cvs in FED_CV_GRID.items())
+    w(f"- The clog limit: seed 1 over cv ({grid}) at {DP_LIMIT} Pa, seeds "
       "2 and 3 at the last flowing and the first non-flowing cv, then one bisection with 3 seeds; a cv flows "
       "when more than half its seeds do.")
     w("")

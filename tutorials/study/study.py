@@ -830,8 +830,11 @@ class LimitSearch:
         return []
 
 
-FED_CV_GRID = [0.06, 0.10, 0.14, 0.18, 0.28, 0.39]
+# seed 1 at these cv per width (a 4 mm fed channel costs about 300 CPU s
+# at cv 0.28, so its grid starts higher: cv 0.28 flows)
+FED_CV_GRID = {2e-3: [0.06, 0.10, 0.14, 0.18, 0.28, 0.39], 4e-3: [0.10, 0.18, 0.28, 0.39]}
 FED_DP_CV = 0.10          # the fed channels' pressure sweep at this cv
+FED_DP_WIDTHS = [2e-3]    # ... in these widths (4 mm at 5000 Pa: clear water at 13 m/s)
 
 
 def protocol_plan():
@@ -842,11 +845,11 @@ def protocol_plan():
     FED_DP_CV"""
     specs, searches = [], []
     for W in W_GRID:
-        search = LimitSearch(W, FED_CV_GRID, 1, kind="fed", group="fedlimit")
+        search = LimitSearch(W, FED_CV_GRID[W], 1, kind="fed", group="fedlimit")
         searches.append(search)
-        specs += [search.spec(cv, 1) for cv in FED_CV_GRID]   # the search starts from these
+        specs += [search.spec(cv, 1) for cv in FED_CV_GRID[W]]   # the search starts from these
         for dp in DP_GRID:
-            if dp != DP_LIMIT:
+            if dp != DP_LIMIT and W in FED_DP_WIDTHS:
                 specs.append(make_spec("fed", W, dp, FED_DP_CV, 1, True, "fedgrid"))
     return specs, searches
 
