@@ -203,7 +203,11 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         nParticlesNonInteger restartWaitingInconsistent restartHistoryUnequal
         restartHistoryPartnerMissing restartNegativeCounter restartNegativeTime
         nSubstepsNonInteger duplicateKey collisionTimeWithStiffness gravityAlongEmpty
-        contactNotNumber writeIntervalNegative endTimeNegative serialRestartOfDecomposed)
+        contactNotNumber writeIntervalNegative endTimeNegative serialRestartOfDecomposed
+        # red team of the turbulence, free-flight and flow-state inputs
+        turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
+        turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
+        turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

@@ -10,7 +10,10 @@ Description
     laminar (Stokes), RAS (kEpsilon, realizableKE, kOmegaSST) or LES
     (Smagorinsky, kEqn), with OpenFOAM's wall functions for nut, k, epsilon
     and omega. A case without constant/turbulenceProperties runs laminar,
-    with the stress of UEqn.H (the same terms as the laminar model).
+    with the stress of UEqn.H (the same terms as the laminar model). The
+    file is checked first (checkTurbulenceProperties.H): one that does not
+    read, or is misspelt, is not taken for a laminar carrier, and unknown
+    keywords are refused.
 
     The coarse-mesh wall law poiseuilleWall (and the grains' side of it,
     wallProfile) is the sub-grid profile of laminar flow: under a RAS or
@@ -22,13 +25,16 @@ Description
 autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
 turbulence;
 
-if
-(
+const bool hasTurbulenceProperties =
     IOobject
     (
         turbulenceModel::propertiesName, runTime.constant(), mesh
-    ).typeHeaderOk<IOdictionary>(true)
-)
+    ).typeHeaderOk<IOdictionary>(true);
+// What OpenFOAM would misread in silence stops first
+// (checkTurbulenceProperties.H)
+slurry::checkTurbulenceProperties(runTime, hasTurbulenceProperties);
+
+if (hasTurbulenceProperties)
 {
     turbulence = PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
     (

@@ -31,6 +31,7 @@ Description
 #include "demCloud.H"
 #include "wallFvPatch.H"
 #include "checkedDict.H"
+#include "checkTurbulenceProperties.H"
 #include "slurryTime.H"
 #include "caseLock.H"
 

@@ -212,24 +212,6 @@ class checkedDict
     }
 
 
-    //- Edit distance of two keywords (typos: a letter added, dropped,
-    //  swapped or changed)
-    static label distance(const word& a, const word& b)
-    {
-        List<label> prev(b.size() + 1), cur(b.size() + 1);
-        forAll(prev, j) prev[j] = j;
-        for (size_t i = 1; i <= a.size(); ++i)
-        {
-            cur[0] = i;
-            for (size_t j = 1; j <= b.size(); ++j)
-            {
-                cur[j] = min(min(prev[j] + 1, cur[j - 1] + 1), prev[j - 1] + label(a[i-1] != b[j-1]));
-            }
-            prev = cur;
-        }
-        return prev[b.size()];
-    }
-
     //- A required keyword is missing: a misspelling of it among the
     //  keywords given is named as the unknown keyword it is
     void missing(const word& key, const string& valid) const
@@ -253,6 +235,24 @@ class checkedDict
 
 
 public:
+
+    //- Edit distance of two keywords or file names (typos: a letter
+    //  added, dropped, swapped or changed)
+    static label distance(const word& a, const word& b)
+    {
+        List<label> prev(b.size() + 1), cur(b.size() + 1);
+        forAll(prev, j) prev[j] = j;
+        for (size_t i = 1; i <= a.size(); ++i)
+        {
+            cur[0] = i;
+            for (size_t j = 1; j <= b.size(); ++j)
+            {
+                cur[j] = min(min(prev[j] + 1, cur[j - 1] + 1), prev[j - 1] + label(a[i-1] != b[j-1]));
+            }
+            prev = cur;
+        }
+        return prev[b.size()];
+    }
 
     explicit checkedDict(const dictionary& dict)
     :
