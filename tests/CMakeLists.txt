@@ -207,7 +207,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         # red team of the turbulence, free-flight and flow-state inputs
         turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
         turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
-        turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected)
+        turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
+        freeFlightOneSubstep freeFlightFrozen)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

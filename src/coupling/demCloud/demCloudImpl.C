@@ -177,6 +177,18 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
     config.rotation = d.onOff("rotation", true);
     config.skin = d.number("skin", 0, {0, 1, false, false}, "neighbour-list skin, m; 0 for automatic");
     config.exactFreeFlight = d.onOff("exactFreeFlight", false);
+    // Free flight skips substeps: with one substep or grains held fixed
+    // there are none to skip, and it would be on in name only
+    if (config.exactFreeFlight && (frozen_ || nSubsteps_ < 2))
+    {
+        FatalIOErrorInFunction(demDict_)
+            << "keyword exactFreeFlight true in " << demDict_.name() << " cannot act: "
+            << (frozen_ ? "frozenParticles true" : "nSubsteps = 1") << " in "
+            << couplingDict_.name() << (frozen_ ? " holds the grains fixed (no DEM substeps)"
+                : " leaves no substep to take in closed form: valid nSubsteps in [2, 10000000]")
+            << " with exactFreeFlight; set exactFreeFlight false, or "
+            << (frozen_ ? "frozenParticles false" : "raise nSubsteps") << exit(FatalIOError);
+    }
     overlapTolerance_ = d.number("overlapTolerance", 0.01, {0, 1, false, false},
         "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
     relaxOverlaps_ = d.onOff("relaxOverlaps", false);
