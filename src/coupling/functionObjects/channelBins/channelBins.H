@@ -20,9 +20,11 @@ Description
                 empty bin)
       meanVelocity  the mean velocity along direction of all the grains
     The sample's values are those of the master processor (the others get
-    empty fields). Keywords:
+    empty fields). It stops in a case without constant/demProperties (no
+    grains to bin). Keywords:
     \verbatim
-        direction       (1 0 0);    // default (1 0 0), normalised
+        direction       (1 0 0);    // default (1 0 0), normalised; 2D: in the
+                                    // mesh's plane (no empty component)
         nBins           50;         // default 50, [1, 100000]
         frontFraction   0.99;       // default 0.99, (0, 1]
     \endverbatim

@@ -124,7 +124,13 @@ bool Foam::functionObjects::channelFlowState::read(const dictionary& dict)
         "packVelocity", 0.05, {0, GREAT, false, true},
         "m/s, the sand speed at most in a pack"
     );
-    packLength_ = cd.number("packLength", 0, {0, GREAT, false, true}, "m, the shortest pack");
+    // A pack longer than the binned channel is never found: no pack, no
+    // clog, in silence
+    packLength_ = cd.number
+    (
+        "packLength", 0, {0, bins_.sMax() - bins_.sMin(), false, false},
+        "m, the shortest pack, at most the channel's length along direction"
+    );
     clogDuration_ = cd.number
     (
         "clogDuration", 0.1*span, {0, GREAT, true, true}, "s, a pack lasting this long is a clog"

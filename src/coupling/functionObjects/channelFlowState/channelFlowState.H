@@ -73,7 +73,7 @@ Usage
         nBins           50;
         packConcentration 0.25;     // default 0.25, (0, 1)
         packVelocity    0.05;       // [m/s] default 0.05, [0, inf)
-        packLength      0;          // [m] default 0 (one bin), [0, inf)
+        packLength      0;          // [m] default 0 (one bin), [0, channel length]
         clogDuration    0.1;        // [s] default a tenth of the run, (0, inf)
         averagingWindow 0.2;        // [s] default a tenth of the run, (0, inf)
         steadyTolerance 0.02;       // default 0.02, (0, 1]
