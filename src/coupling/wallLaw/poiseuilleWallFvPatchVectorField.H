@@ -39,6 +39,14 @@ Description
     fluid is assumed to carry the parabolic sub-grid shape; grains touching
     the wall take their own wall friction from the DEM walls.
 
+    Laminar carrier only: slurryDemFoam refuses this condition under a RAS
+    or LES model (simulationType RAS or LES in constant/turbulenceProperties,
+    createTurbulence.H), naming the patch: there the wall function of nut
+    gives the wall shear, and the two would count the wall twice. Give the
+    patch noSlip and a wall function in 0/nut instead. (The refusal is the
+    solver's: another solver that takes this condition with a turbulence
+    model is not stopped.)
+
 Usage
     \verbatim
     walls
