@@ -208,7 +208,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
         turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
         turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
-        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly)
+        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

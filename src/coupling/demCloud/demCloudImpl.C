@@ -907,6 +907,9 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     const label left0 = nLeft_, injected0 = boundary_->nInjected();
     handleParticlesOutsideMesh();
     boundary_->inject(*this);
+    // A grain injected with a runaway state stops here, blamed on the
+    // model (the kinetic energy of the log line would overflow first)
+    checkParticleStates("after the particle boundary model's injection", true);
     if (Pstream::parRun())
     {
         // Removed or injected particles: the count to check migrations

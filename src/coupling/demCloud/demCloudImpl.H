@@ -197,7 +197,7 @@ class demCloudImpl
         void checkOverlaps(const dem::SystemConfig<Dim>& config);
         //- Stop naming the particle, its position and cell when a state is
         //  not finite or runs away
-        void checkParticleStates(const char* when) const;
+        void checkParticleStates(const char* when, bool injected = false) const;
         label locate(const point& x, label seed) const;
         boolList findConvexCells() const;
         void handleParticlesOutsideMesh();

@@ -650,7 +650,11 @@ void Foam::slurry::demCloudImpl<Dim>::checkOverlaps(const dem::SystemConfig<Dim>
 
 
 template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::checkParticleStates(const char* when) const
+void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
+(
+    const char* when,
+    const bool injected
+) const
 {
     const auto& ids = system_->ids();
     for (std::size_t i = 0; i < system_->size(); ++i)
@@ -664,6 +668,15 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates(const char* when) cons
             << ": not finite or faster than " << runawaySpeed << " m/s, at time "
             << mesh_.time().timeName() << " " << when << "; last located in cell " << c;
         if (c >= 0) FatalError << " (centre " << mesh_.C()[c] << ", fluid velocity " << fields_.U[c] << ")";
+        if (injected)
+        {
+            // Checked before the substeps that follow: the grain came in so
+            FatalError
+                << "." << nl << "    The particle boundary model put it there: check the"
+                << " velocity of particleBoundaryModel " << boundary_->type() << " ("
+                << boundary_->type() << "Coeffs in constant/couplingProperties; valid: finite,"
+                << " at most " << runawaySpeed << " m/s)" << exit(FatalError);
+        }
         FatalError
             << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
             << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
