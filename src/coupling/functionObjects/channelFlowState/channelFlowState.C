@@ -38,7 +38,7 @@ Foam::functionObjects::channelFlowState::channelFlowState
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, name, dict),
+    writeFile(mesh_, name, name),
     packConcentration_(0.25),
     packVelocity_(0.05),
     packLength_(0),
@@ -67,7 +67,11 @@ Foam::functionObjects::channelFlowState::channelFlowState
     state_(undecided),
     ended_(false)
 {
+    // The files once the keywords are checked: a refused dictionary leaves
+    // no empty <name>.dat behind (writeFile's constructor from the
+    // dictionary would create it first)
     read(dict);
+    if (writeToFile()) resetFile(name);
     if (Pstream::master() && writeToFile())
     {
         packsFile_ = createFile("packs");

@@ -29,9 +29,13 @@ Foam::functionObjects::channelProfile::channelProfile
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, name, dict)
+    writeFile(mesh_, name, name)
 {
+    // The files once the keywords are checked: a refused dictionary leaves
+    // no empty <name>.dat behind (writeFile's constructor from the
+    // dictionary would create it first)
     read(dict);
+    if (writeToFile()) resetFile(name);
     if (Pstream::master() && writeToFile()) velocityFile_ = createFile("sandVelocity");
     writeHeaders();
 }
