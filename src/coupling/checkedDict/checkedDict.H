@@ -204,10 +204,14 @@ class checkedDict
     {
         if (!r.contains(v))
         {
+            // An open end printed as inf is GREAT: say so when beyond it
+            // (1e300 refused as outside [0, inf) would read as a bug)
+            OStringStream beyond;
+            if (r.hi >= GREAT && v > r.hi) beyond << " (at most " << r.hi << ")";
             FatalIOErrorInFunction(dict_)
                 << "keyword " << key << " = " << v << " is out of range: valid "
-                << r.text().c_str() << whatText(what).c_str() << " in "
-                << dict_.name() << exit(FatalIOError);
+                << r.text().c_str() << beyond.str().c_str() << whatText(what).c_str()
+                << " in " << dict_.name() << exit(FatalIOError);
         }
     }
 
