@@ -213,7 +213,12 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         nParticlesNonInteger restartWaitingInconsistent restartHistoryUnequal
         restartHistoryPartnerMissing restartNegativeCounter restartNegativeTime
         nSubstepsNonInteger duplicateKey collisionTimeWithStiffness gravityAlongEmpty
-        contactNotNumber writeIntervalNegative endTimeNegative serialRestartOfDecomposed)
+        contactNotNumber writeIntervalNegative endTimeNegative serialRestartOfDecomposed
+        # red team of the turbulence, free-flight and flow-state inputs
+        turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
+        turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
+        turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
+        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

@@ -38,7 +38,7 @@ Foam::functionObjects::channelFlowState::channelFlowState
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, name, dict),
+    writeFile(mesh_, name, name),
     packConcentration_(0.25),
     packVelocity_(0.05),
     packLength_(0),
@@ -67,7 +67,11 @@ Foam::functionObjects::channelFlowState::channelFlowState
     state_(undecided),
     ended_(false)
 {
+    // The files once the keywords are checked: a refused dictionary leaves
+    // no empty <name>.dat behind (writeFile's constructor from the
+    // dictionary would create it first)
     read(dict);
+    if (writeToFile()) resetFile(name);
     if (Pstream::master() && writeToFile())
     {
         packsFile_ = createFile("packs");
@@ -124,7 +128,13 @@ bool Foam::functionObjects::channelFlowState::read(const dictionary& dict)
         "packVelocity", 0.05, {0, GREAT, false, true},
         "m/s, the sand speed at most in a pack"
     );
-    packLength_ = cd.number("packLength", 0, {0, GREAT, false, true}, "m, the shortest pack");
+    // A pack longer than the binned channel is never found: no pack, no
+    // clog, in silence
+    packLength_ = cd.number
+    (
+        "packLength", 0, {0, bins_.sMax() - bins_.sMin(), false, false},
+        "m, the shortest pack, at most the channel's length along direction"
+    );
     clogDuration_ = cd.number
     (
         "clogDuration", 0.1*span, {0, GREAT, true, true}, "s, a pack lasting this long is a clog"
