@@ -162,9 +162,12 @@ def sub_once(path, pattern, repl):
     open(path, "w").write(new)
 
 
+RUN_ENV = None   # the environment of the case tools: the snapshots' (main())
+
+
 def run(cmd, cwd, log):
     with open(os.path.join(cwd, log), "w") as f:
-        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+        r = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, env=RUN_ENV)
     if r.returncode != 0:
         raise CaseError(f"{' '.join(cmd)} failed (exit {r.returncode}): {fatal_message(os.path.join(cwd, log))}")
 
@@ -517,6 +520,29 @@ def build_source(exe, lib):
     return (f"tree at commit {head or 'unknown'}"
             + (" with uncommitted changes in src/ or applications/" if dirty else "")
             + f"; slurryDemFoam built {stamp(exe)}, libslurryCoupling.so {stamp(lib)}")
+
+
+SNAPSHOT_TUTORIALS = ("channel2mm", "channel4mm", "channel4mmPeriodic", FED_TUTORIAL, "dropTest")
+
+
+def snapshot_tutorials(work, env):
+    """Copy the tutorials the cases are made from into work/tutorials (the
+    dictionaries of this invocation: an edit of the tree's tutorials during
+    a sweep, e.g. a new keyword the snapshot solver does not know, cannot
+    reach its cases), and point TUT and FOAM_TUTORIALS (etc/tools/makeSegment)
+    there"""
+    global TUT
+    d = os.path.join(work, "tutorials")
+    tmp = d + ".tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    skip = shutil.ignore_patterns("postProcessing", "VTK", "processor*", "log.*", "plots", "[1-9]*", "0")
+    for name in SNAPSHOT_TUTORIALS:
+        shutil.copytree(os.path.join(TUT, name), os.path.join(tmp, name), ignore=skip)
+    shutil.rmtree(d, ignore_errors=True)
+    os.replace(tmp, d)
+    TUT = d
+    env["FOAM_TUTORIALS"] = d
+    return env
 
 
 def snapshot_build(work):
@@ -1041,6 +1067,9 @@ def main():
     else:
         specs, searches = plan(mode)
     env, build = snapshot_build(work) if not a.report_only else (None, "")
+    if env is not None:
+        global RUN_ENV
+        env = RUN_ENV = snapshot_tutorials(work, env)
     runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds)
     csv_path = os.path.join(out, "study.csv")
 
