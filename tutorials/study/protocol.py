@@ -50,7 +50,12 @@ def limits(rows, kind, dp=DP_LIMIT):
             else:
                 first = c
                 break
-        out[W] = dict(cvs=cvs, f=f, n=[len(by[c]) for c in cvs], lo=lo, first=first)
+        lo_all = None   # the stricter rule: every seed of it and of every lower cv flows
+        for c, v in zip(cvs, f):
+            if v < 1.0:
+                break
+            lo_all = c
+        out[W] = dict(cvs=cvs, f=f, n=[len(by[c]) for c in cvs], lo=lo, first=first, lo_all=lo_all)
     return out
 
 
@@ -114,6 +119,9 @@ def space_time(rows, work, out):
     """plotChannelFlow.py's picture of the densest flowing and the first
     clogging fed case of each width at DP_LIMIT (seed 1)"""
     made = []
+    for old in os.listdir(os.path.join(out, "plots")):   # pictures of an earlier report
+        if old.startswith("spacetime-"):
+            os.remove(os.path.join(out, "plots", old))
     for W in sorted({r["W_mm"] for r in rows}):
         rs = [r for r in rows if r["kind"] == "fed" and r["W_mm"] == W and r["dp_Pa"] == DP_LIMIT
               and r["seed"] == 1 and r["ok"] and not r.get("sets")]
@@ -174,14 +182,18 @@ def report(rows, seg_rows, out, work):
     w("")
     w("## Clog limit at 1000 Pa: fed channels, segments and the reference")
     w("")
-    w("| W mm | fed: last flowing cv | fed: first not flowing | fed cv reached there | segment: last "
-      "flowing | segment: first not flowing | reference |")
-    w("| --- | --- | --- | --- | --- | --- | --- |")
+    w("A cv flows when more than half its seeds flow (the bisection's rule); `every seed` is the stricter "
+      "rule of the main study's report (that cv and every lower one flowed in every seed).")
+    w("")
+    w("| W mm | fed: last flowing set cv | fed: first not flowing | fed cv reached there | fed: every seed "
+      "| segment: last flowing | segment: first not flowing | segment: every seed | reference |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for W in sorted(fed):
         lf, ls = fed[W], seg.get(W, {})
         w(f"| {W:g} | {fmt(lf['lo'])} | {fmt(lf['first'])} | "
-          f"{fmt(fed_cv_at(rows, W, lf['first'])) if lf['first'] else '-'} | {fmt(ls.get('lo'))} | "
-          f"{fmt(ls.get('first'))} | {REFERENCE_LIMIT.get(W, '-')} |")
+          f"{fmt(fed_cv_at(rows, W, lf['first'])) if lf['first'] else '-'} | {fmt(lf['lo_all'])} | "
+          f"{fmt(ls.get('lo'))} | {fmt(ls.get('first'))} | {fmt(ls.get('lo_all'))} | "
+          f"{REFERENCE_LIMIT.get(W, '-')} |")
     w("")
     w("Flowing fraction by cv (seeds tried):")
     w("")
@@ -218,6 +230,38 @@ def report(rows, seg_rows, out, work):
           f"{'yes' if r['flowing'] else 'no'} | {r['front_m']:.3f} ({r['travelled_m']:.3f}) | {arr} | {clog} | "
           f"{fmt(r['sand_velocity'])} | {fmt(r['fluid_velocity'])} | {fmt(r['ratio'])} | "
           f"{int(r['blocked_steps'])} | {r['sim_time_s']:.2f} | {r['cpu_s']:.0f} |")
+    w("")
+    w("## Which concentration: fed, in the channel, and the segment's")
+    w("")
+    w("A fed channel has two concentrations: the incoming slurry's (the fed cv) and the one the channel holds "
+      "(cv in the window). Where the sand is slower than the water they differ: the sand flux cv_fed u_f "
+      "travels at u_s, so the channel holds about cv_fed u_f / u_s. A segment has only the second: its cv is "
+      "what the channel holds. And the channel cannot take every fed cv: above a capacity the feed is "
+      "blocked at the inlet (the grains pile up behind it) and the fed cv stays below the set one.")
+    w("")
+    w("| W mm | case | set cv | fed cv | cv in window | fed cv x fluid / sand velocity | outcome |")
+    w("| --- | --- | --- | --- | --- | --- | --- |")
+    cap = {}
+    for r in sorted(rows, key=lambda r: (r["W_mm"], r["cv"], r["seed"])):
+        if r["kind"] != "fed" or not r["ok"] or r["dp_Pa"] != DP_LIMIT or r.get("sets"):
+            continue
+        est = (r["fed_cv"] * r["fluid_velocity"] / r["sand_velocity"]
+               if r["sand_velocity"] > 0 and math.isfinite(r["fed_cv"]) else math.nan)
+        w(f"| {r['W_mm']:g} | {r['name']} | {r['cv']:g} | {fmt(r['fed_cv'])} | {fmt(r['cv_measured'])} | "
+          f"{fmt(est)} | {r['outcome']} |")
+        c = cap.setdefault(r["W_mm"], dict(fed=0.0, window=0.0))
+        if math.isfinite(r["fed_cv"]):
+            c["fed"] = max(c["fed"], r["fed_cv"])
+        if math.isfinite(r["cv_measured"]):
+            c["window"] = max(c["window"], r["cv_measured"])
+    w("")
+    for W in sorted(cap):
+        ls = seg.get(W, {})
+        w(f"- W {W:g} mm at {DP_LIMIT} Pa: the largest fed cv the channel took is {cap[W]['fed']:.3f}, the largest "
+          f"cv it held in the window {cap[W]['window']:.3f}; the segment (whose cv is the held one) flows in "
+          f"more than half its seeds up to {fmt(ls.get('lo'))} (in every seed up to {fmt(ls.get('lo_all'))}) "
+          f"and first fails to at {fmt(ls.get('first'))}; the reference's limit is "
+          f"{REFERENCE_LIMIT.get(W, '-')}.")
     w("")
     w(f"## Velocities over the pressure range at cv {FED_DP_CV:g}, fed channel against segment")
     w("")
