@@ -27,7 +27,7 @@ ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "
 sys.path.insert(0, HERE)
 from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
-                   FED_SHORT, FED_WINDOW, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
+                   FED_RUNAWAY, FED_SHORT, FED_WINDOW, RHO, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
 
 def limits(rows, kind, dp=DP_LIMIT):
@@ -263,6 +263,30 @@ def report(rows, seg_rows, out, work):
           f"and first fails to at {fmt(ls.get('first'))}; the reference's limit is "
           f"{REFERENCE_LIMIT.get(W, '-')}.")
     w("")
+    runaway = [r for r in rows if r["kind"] == "fed" and r["ok"] and r["outcome"] == "runaway"]
+    w("## Where the fed channel fails: the feed's momentum")
+    w("")
+    w("The feed enters its grains at the fluid's velocity of their cell, at a rate proportional to the "
+      "inflow (the defaults of `feedCoeffs`). The grains then bring the momentum flux rho_s cv u^2 A into the "
+      "channel, which the pressure force dp A does not pay for, and a faster flow feeds more of it. Where "
+      "M = rho_s cv u0^2 / dp (u0 clear water's velocity at that dp) is of order one or more, the feed can "
+      f"drive the channel: a case whose water ends faster than {FED_RUNAWAY:g} times clear water at the same "
+      "dp is marked *runaway* and tells nothing about the slurry. `feedCoeffs { velocity (u 0 0); }` sets the "
+      "grains' entry velocity and a feed rate cv u A independent of the flow.")
+    w("")
+    w("| case | M = rho_s cv u0^2 / dp | clear water m/s | fluid m/s at the end | outcome |")
+    w("| --- | --- | --- | --- | --- |")
+    for r in sorted(rows, key=lambda r: (r["W_mm"], r["dp_Pa"], r["cv"], r["seed"])):
+        if r["kind"] != "fed" or not r["ok"]:
+            continue
+        u0 = clear_water_velocity(r["W_mm"] * 1e-3, r["dp_Pa"])
+        M = 2650.0 * r["cv"] * u0 ** 2 / r["dp_Pa"]
+        w(f"| {r['name']} | {M:.3g} | {u0:.3g} | {fmt(r['fluid_velocity'])} | {r['outcome']} |")
+    w("")
+    if runaway:
+        w(f"{len(runaway)} case(s) ran away: " + ", ".join(f"`{r['name']}` (water {r['fluid_velocity']:.3g} m/s)"
+                                                            for r in runaway) + ".")
+        w("")
     w(f"## Velocities over the pressure range at cv {FED_DP_CV:g}, fed channel against segment")
     w("")
     w("| W mm | dp Pa | fed: sand | fluid | ratio | segment: sand | fluid | ratio | sand: fed vs segment |")

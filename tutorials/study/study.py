@@ -104,8 +104,8 @@ def make_spec(kind, W, dp, cv, seed=1, lub=True, group="grid", end=None, sets=()
         end = ((5.0 if W > 3e-3 else 4.0) if kind == "periodic"
                else fed_end_time(dp) if kind == "fed" else 1.0)
     for item in sets:
-        if not re.fullmatch(r"[\w./]+:[\w/]+=.+", item):
-            raise ValueError(f"override {item!r}: expected file:entry=value")
+        if not re.fullmatch(r"[\w./]+:[\w/]+\+?=.+", item):
+            raise ValueError(f"override {item!r}: expected file:entry=value (or file:entry+=value to add one)")
     return dict(kind=kind, W=W, dp=float(dp), cv=round(cv, 4), seed=int(seed),
                 lub=bool(lub), group=group, endTime=float(end), sets=sorted(sets))
 
@@ -239,18 +239,22 @@ def prepare_fed(s, d):
 
 
 def apply_sets(s, d):
-    """The spec's dictionary overrides, by foamDictionary (which refuses an
-    entry path that does not exist: an override never silently misses)"""
+    """The spec's dictionary overrides, by foamDictionary: entry=value sets
+    an entry that must exist (an override never silently misses), entry+=value
+    adds one that must not (the solver's keyword check then judges it)"""
     for item in s.get("sets", ()):
         path, rest = item.split(":", 1)
         entry, value = rest.split("=", 1)
+        add = entry.endswith("+")
+        entry = entry.rstrip("+")
         f = os.path.join(d, path)
         if not os.path.isfile(f):
             raise CaseError(f"override {item!r}: no file {path} in the case")
         r = subprocess.run(["foamDictionary", "-entry", entry, f], capture_output=True, text=True)
-        if r.returncode != 0:
-            raise CaseError(f"override {item!r}: no entry {entry} in {path}")
-        run(["foamDictionary", "-entry", entry, "-set", value, f], d, "log.foamDictionary")
+        if (r.returncode == 0) == add:
+            raise CaseError(f"override {item!r}: " + (f"{entry} is already in {path} (use =)" if add
+                                                       else f"no entry {entry} in {path}"))
+        run(["foamDictionary", "-entry", entry, "-add" if add else "-set", value, f], d, "log.foamDictionary")
 
 
 def prepare(s, d):
@@ -334,6 +338,13 @@ FED_HOLD = 0.4     # [s] a fed channel's state held this long decides it
 FED_OUTLET = 0.02  # [m] the front within this of the outlet: arrived
 FED_WINDOW = 0.4   # [s] a fed channel's velocities: the last FED_WINDOW s
 FED_SHORT = 0.9    # fed cv below this of the set one: the channel did not take it
+FED_RUNAWAY = 2.0  # the water faster than this times clear water at the same dp: runaway
+NU = 1e-6          # the tutorials' water (transportProperties), for clear water's velocity
+
+
+def clear_water_velocity(W, dp):
+    """Plane Poiseuille mean velocity W^2 dp / (12 mu L) of clear water"""
+    return W ** 2 * dp / (12 * NU * RHO * REF_LENGTH)
 FLOW_STATES = {0: "undecided", 1: "flowing", 2: "intermittent", 3: "clogged", 4: "stopped"}
 
 
@@ -390,9 +401,10 @@ def fed_outcome(res):
     arrived = res.get("travelled_m", 0.0) >= REF_LENGTH - FED_OUTLET
     fed = res.get("fed_cv", math.nan)
     short = not (fed >= FED_SHORT * res["cv"])
-    outcome = "inlet-limited" if state == "flowing" and short else state
-    return dict(outcome=outcome, clogged=state == "clogged",
-                flows=state == "flowing" and arrived and not short)
+    runaway = res.get("fluid_velocity", 0.0) > FED_RUNAWAY * clear_water_velocity(res["W"], res["dp"])
+    outcome = ("runaway" if runaway else "inlet-limited" if state == "flowing" and short else state)
+    return dict(outcome=outcome, clogged=state == "clogged" and not runaway,
+                flows=state == "flowing" and arrived and not short and not runaway)
 
 
 def report_time(path):
@@ -712,6 +724,10 @@ class Runner:
         rows = read_flow_state(d)
         if not rows or len(rows["time"]) < 2:
             return False
+        _, stats = read_stats(d)   # runaway: no answer will come (fed_outcome)
+        if stats and len(stats["fluid"]) and stats["fluid"][-1] > FED_RUNAWAY * clear_water_velocity(
+                *Runner.case_W_dp(d)):
+            return True
         t, state = rows["time"], rows["state"]
         now = t[-1]
         if state[-1] == 3:
@@ -723,6 +739,12 @@ class Runner:
             return True
         at_outlet = rows["travelled"] >= REF_LENGTH - FED_OUTLET
         return bool(state[-1] == 1 and np.all(state[held] == 1) and np.all(at_outlet[held]))
+
+    @staticmethod
+    def case_W_dp(d):
+        """W and dp of case d from its name (case_name's format)"""
+        m = re.search(r"-W([0-9.]+)mm-dp([0-9.e+]+)-", os.path.basename(d))
+        return float(m.group(1)) * 1e-3, float(m.group(2))
 
     @staticmethod
     def jammed(base):
@@ -861,6 +883,13 @@ class LimitSearch:
 FED_CV_GRID = {2e-3: [0.06, 0.10, 0.14, 0.18, 0.28, 0.39], 4e-3: [0.10, 0.18, 0.28, 0.39]}
 FED_DP_CV = 0.10          # the fed channels' pressure sweep at this cv
 FED_DP_WIDTHS = [2e-3]    # ... in these widths (4 mm at 5000 Pa: clear water at 13 m/s)
+# The widths of the protocol. 4 mm is left out: its fed channel runs away
+# at cv 0.18 (the water from 2.7 to 19 m/s in 0.2 s, faster still at half
+# the fluid step): the feed enters its grains at the fluid's velocity at a
+# rate proportional to the inflow, and their momentum flux rho_s cv u^2 is
+# 3.4 times the pressure force dp there (0.1 in the 2 mm channel), so a
+# faster flow feeds more momentum (protocol/REPORT.md)
+FED_WIDTHS = [2e-3]
 
 
 def protocol_plan():
@@ -870,7 +899,7 @@ def protocol_plan():
     bisection with 3 seeds), and the velocities over the pressure range at
     FED_DP_CV"""
     specs, searches = [], []
-    for W in W_GRID:
+    for W in FED_WIDTHS:
         search = LimitSearch(W, FED_CV_GRID[W], 1, kind="fed", group="fedlimit")
         searches.append(search)
         specs += [search.spec(cv, 1) for cv in FED_CV_GRID[W]]   # the search starts from these
