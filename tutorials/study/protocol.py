@@ -27,7 +27,7 @@ ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "
 sys.path.insert(0, HERE)
 from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
-                   FED_RUNAWAY, FED_SHORT, FED_WINDOW, RHO, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
+                   FED_PACK_VELOCITY, FED_RUNAWAY, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
 
 def limits(rows, kind, dp=DP_LIMIT):
@@ -174,6 +174,9 @@ def report(rows, seg_rows, out, work):
       f"fed (at least {FED_SHORT:g} of it). A clog, a stop, an intermittent flow, a front short of the outlet "
       "at the end, or a feed blocked at the inlet so that the channel took less than that (*inlet-limited*: "
       "the grains pile up behind the inlet, the channel carries the fed cv, not the set one) is not flowing.")
+    w(f"- A pack (`channelFlowState`): bins of cv >= 0.25 whose sand moves at most {FED_PACK_VELOCITY:g} times "
+      "clear water's velocity at the case's dp (the tutorial's 0.05 m/s at 1000 Pa in 2 mm; an absolute "
+      "0.05 m/s would make a pack of any dense bin at 100 Pa, where clear water flows at 0.067 m/s).")
     w(f"- Velocities: `channelStats`' window 0.1-0.4 m, means over the last {FED_WINDOW:g} s.")
     grid = "; ".join(f"{W * 1e3:g} mm: {', '.join(f'{c:g}' for c in cvs)}" for W, cvs in FED_CV_GRID.items())
     w(f"- The clog limit: seed 1 over cv ({grid}) at {DP_LIMIT} Pa, seeds "

@@ -205,6 +205,7 @@ STOP_FO = """functions
 
 
 FED_TUTORIAL = "channel2mmFeed"   # the fed channel's dictionaries
+FED_PACK_VELOCITY = 0.075         # a pack's sand velocity, of clear water's at dp
 
 
 def prepare_fed(s, d):
@@ -235,6 +236,11 @@ def prepare_fed(s, d):
     sub_once(cp, r"(?m)^(\s*concentration\s+)[^;]*;", rf"\g<1>{s['cv']:g};")
     sub_once(cp, r"(?m)^(\s*seed\s+)[^;]*;", rf"\g<1>{s['seed']};")
     cd = os.path.join(d, "system", "controlDict")
+    # channelFlowState's pack: sand at most FED_PACK_VELOCITY of clear
+    # water's velocity (the tutorial's 0.05 m/s at 1000 Pa in 2 mm); an
+    # absolute 0.05 m/s would call the whole channel a pack at 100 Pa, where
+    # clear water flows at 0.067 m/s
+    sub_once(cd, r"(?m)^(\s*packVelocity\s+)[^;]*;", rf"\g<1>{FED_PACK_VELOCITY * u0:.6g};")
     return cd
 
 
