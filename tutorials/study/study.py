@@ -1065,6 +1065,7 @@ def parse_custom(text):
 
 
 def main():
+    global RUN_ENV
     ap = argparse.ArgumentParser(prog="Allrun", description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("-smoke", action="store_true", help="two tiny cases (0.3 s each), outputs in work/smoke")
@@ -1103,7 +1104,6 @@ def main():
         specs, searches = plan(mode)
     env, build = snapshot_build(work) if not a.report_only else (None, "")
     if env is not None:
-        global RUN_ENV
         env = RUN_ENV = snapshot_tutorials(work, env)
     runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds)
     csv_path = os.path.join(out, "study.csv")
