@@ -27,7 +27,7 @@ ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "
 sys.path.insert(0, HERE)
 from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
-                   FED_PACK_VELOCITY, FED_RUNAWAY, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
+                   FED_PACK_VELOCITY, FED_RUNAWAY, FED_WIDTHS, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
 
 def limits(rows, kind, dp=DP_LIMIT):
@@ -144,7 +144,10 @@ def space_time(rows, work, out):
 
 
 def report(rows, seg_rows, out, work):
-    fed = limits(rows, "fed")
+    # the limit of the protocol's widths; a width left out (FED_WIDTHS) keeps
+    # its cases in the tables below, as evidence of why
+    fed = {W: v for W, v in limits(rows, "fed").items() if any(abs(W - 1e3 * w) < 1e-9 for w in FED_WIDTHS)}
+    left_out = sorted({r["W_mm"] for r in rows if r["kind"] == "fed"} - set(fed))
     seg = limits(seg_rows, "periodic")
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
     fig_limit(fed, seg, rows, out)
@@ -198,6 +201,10 @@ def report(rows, seg_rows, out, work):
           f"{fmt(ls.get('lo'))} | {fmt(ls.get('first'))} | {fmt(ls.get('lo_all'))} | "
           f"{REFERENCE_LIMIT.get(W, '-')} |")
     w("")
+    for W in left_out:
+        w(f"W {W:g} mm is not in the protocol: its fed channel runs away (below, \"Where the fed channel "
+          "fails\"); its cases are listed as evidence.")
+        w("")
     w("Flowing fraction by cv (seeds tried):")
     w("")
     for W in sorted(fed):
