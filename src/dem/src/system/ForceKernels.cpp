@@ -87,9 +87,12 @@ private:
                 const double both = 1.0 / (inverseMassSum * radiusSum);
                 c.effectiveMass = radiusSum * both;
                 c.effectiveRadius = ai * aj * inverseMassSum * both;
-                // Exactly effectiveRadius with the mix 0 (the default)
-                c.lubricationRadius =
-                    c.effectiveRadius + pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
+                // Exactly effectiveRadius with the mix 0 (the default); only
+                // the lubrication part reads it
+                if constexpr (lubricated)
+                    c.lubricationRadius =
+                        c.effectiveRadius +
+                        pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
                 c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
                 const ContactForce<Dim> f = law_(c, context.dt, history[k]);
                 forceI += f.total;
@@ -149,7 +152,7 @@ private:
             c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
             c.effectiveMass = 1.0 / p.inverseMass[i];
             c.effectiveRadius = ai;
-            c.lubricationRadius = ai;
+            if constexpr (lubricated) c.lubricationRadius = ai;
             c.roughnessGap = context.roughnessRatio * ai;
             const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[k]);
             p.force[i] += f.total;
