@@ -18,7 +18,8 @@ Description
          of the start of the fluid step is held as a force instead, and
          the fluid gets it all as an explicit source; a divergence of this
          scheme (deltaT above twice the mixture response time) stops the
-         run naming the particle and the settings;
+         run naming the particle and the settings (the schemes:
+         momentumCoupling.H);
       2. advances the DEM by nSubsteps;
       3. locates the particles; those that left through an open patch are
          removed and counted, and the particle boundary model

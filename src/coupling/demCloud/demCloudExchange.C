@@ -166,11 +166,14 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
     {
         for (std::size_t i = 0; i < n; ++i)
         {
-            // Explicit coupling: the held drag, all of it explicit
-            const vector F = explicitDrag_ ? dragOfId_[ids[i]]
-              : frozen_
-              ? vector(KOfId_[ids[i]]*(uFluidOfId_[ids[i]] - toFoam(system_->velocities()[i])))
-              : toFoam(system_->averageDragForce(i));
+            // The drag the scheme held, else the substeps' time average
+            vector F;
+            if (!coupling_->heldDrag(ids[i], F))
+            {
+                F = frozen_
+                  ? vector(KOfId_[ids[i]]*(uFluidOfId_[ids[i]] - toFoam(system_->velocities()[i])))
+                  : toFoam(system_->averageDragForce(i));
+            }
             dragSum[cells[i]] += F;
             totalDrag += F;
             KSum[cells[i]] += KOfId_[ids[i]];
@@ -186,8 +189,8 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
         porosity_->smoothDensity(radii, KSum);
         porosity_->smoothDensity(radii, dragDensity);
     }
-    // Explicit coupling: no implicit part
-    if (explicitDrag_) Kc = 0; else Kc = KSum;
+    // The implicit part as the coupling scheme has it (explicit: none)
+    coupling_->implicitCoeff(KSum, Kc);
     const vectorField& U = fields_.U.primitiveField();
     Fc = -dragDensity + Kc*U;
     fields_.particleDragCoeff.correctBoundaryConditions();

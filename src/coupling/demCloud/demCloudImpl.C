@@ -431,83 +431,31 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
     const auto& x = system_->positions();
     const auto& v = system_->velocities();
     const auto& r = system_->radii();
-    if (explicitDrag_ && dragOfId_.size() != KOfId_.size())
-    {
-        dragOfId_.setSize(KOfId_.size(), Zero);
-        slipOfId_.setSize(KOfId_.size(), Zero);
-        flipsOfId_.setSize(KOfId_.size(), 0);
-    }
-    const scalar dt = mesh_.time().deltaTValue();
-    explicitRatio_ = 0;
+    coupling_->startStep(KOfId_.size());
     for (std::size_t i = 0; i < system_->size(); ++i)
     {
         const label c = cellOfId_[ids[i]];
-        const vector uf = interpolateU(UInterp(), toFoamPoint(x[i]), c);
+        const point xi = toFoamPoint(x[i]);
+        const vector uf = interpolateU(UInterp(), xi, c);
         const vector slipVector(uf - toFoam(v[i]));
         const scalar slip = mag(slipVector);
         const scalar Vp = sphereVolume(r[i]);
         const scalar K = drag_->K(eps[c], slip, 2*r[i], rho, rho*nu[c]);
         // Model A: pressure-gradient force and the mean driving gradient
         const vector F = Vp*(G - rho*gradp[c]);
-        if (explicitDrag_)
-        {
-            // The drag now, held as a force over the substeps. Forward
-            // Euler on the slip w = u_f - v of a particle and its cell's
-            // fluid: w_new = (1 - deltaT/tau_m) w, tau_m the mixture
-            // response time of the particle (m/K) and its share of the
-            // fluid, unstable above deltaT = 2 tau_m
-            const vector drag(K*slipVector);
-            system_->setFluidForce(i, 0, toDem(uf), toDem(F + drag));
-            dragOfId_[ids[i]] = drag;
-            const scalar m = system_->particleMass(i);
-            const scalar tauP = K > 0 ? m/K : GREAT;
-            const scalar tauM = tauP/(1 + (m/Vp)*(1 - eps[c])/(rho*eps[c]));
-            const scalar ratio = dt/(2*tauM);
-            explicitRatio_ = max(explicitRatio_, ratio);
-            checkExplicitDrag(i, slipVector, ratio, tauP, tauM, c);
-        }
-        else
-        {
-            system_->setFluidForce(i, K, toDem(uf), toDem(F));
-        }
+        // The drag as the coupling scheme hands it to the substeps
+        const momentumCoupling::substepForces s
+        (
+            coupling_->substeps
+            (
+                {label(ids[i]), K, slipVector, system_->particleMass(i), Vp, xi, c, eps[c], rho},
+                F
+            )
+        );
+        system_->setFluidForce(i, s.K, toDem(uf), toDem(s.force));
         KOfId_[ids[i]] = K;
         uFluidOfId_[ids[i]] = uf;
     }
-}
-
-
-template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::checkExplicitDrag
-(
-    std::size_t i, const vector& slip, scalar ratio, scalar tauP, scalar tauM, label c
-)
-{
-    // The fingerprint of the explicit instability: the slip overshoots,
-    // reversing its direction, and grows, step after step. Only counted
-    // beyond the linear limit (ratio > 1), where it cannot be physical.
-    const label id = system_->ids()[i];
-    const vector previous = slipOfId_[id];
-    const bool flipGrew = (slip & previous) < 0 && magSqr(slip) > magSqr(previous);
-    flipsOfId_[id] = (ratio > 1 && flipGrew) ? flipsOfId_[id] + 1 : 0;
-    slipOfId_[id] = slip;
-    const label nFlips = 3;
-    if (flipsOfId_[id] < nFlips) return;
-
-    const scalar dt = mesh_.time().deltaTValue();
-    FatalErrorInFunction
-        << "the explicit drag coupling (dragCoupling explicit in constant/couplingProperties)"
-        << " is diverging at time " << mesh_.time().timeName() << ": particle id " << id
-        << " at " << toFoamPoint(system_->positions()[i]) << " (cell " << c << ", centre "
-        << mesh_.C()[c] << ", porosity " << fields_.porosity[c] << ") has a slip velocity"
-        << " u_f - v = " << slip << " m/s (" << mag(slip) << " m/s, " << mag(previous)
-        << " m/s the step before) that reversed its direction and grew in each of the last "
-        << nFlips << " fluid steps." << nl
-        << "    deltaT " << dt << " s is " << ratio << " times the explicit limit 2 tau_m = "
-        << 2*tauM << " s there (drag response time m/K = " << tauP << " s of the particle, "
-        << tauM << " s with its share of the fluid)." << nl
-        << "    Set dragCoupling semiImplicit in constant/couplingProperties (stable at any"
-        << " deltaT), or reduce deltaT in system/controlDict below " << 2*tauM << " s"
-        << exit(FatalError);
 }
 
 
@@ -563,8 +511,7 @@ void Foam::slurry::demCloudImpl<Dim>::handleParticlesOutsideMesh()
                 << ", last in cell " << cellOfId_[ids[i]] << nl
                 << "    only open patches let particles out; this one crossed a wall:"
                 << " reduce deltaT or increase nSubsteps, or check the contact stiffness"
-                << (explicitDrag_ ? "; with dragCoupling explicit (constant/couplingProperties),"
-                    " try dragCoupling semiImplicit" : "") << exit(FatalError);
+                << coupling_->divergenceHint() << exit(FatalError);
         }
         leaving.push_back(i);
         ++nLeft_;
@@ -618,18 +565,7 @@ void Foam::slurry::demCloudImpl<Dim>::addParticle
     system_->addParticle(id, toDem(xp), toDem(vp), radius, apparentRadiusRatio_*radius, density_);
     cellOfId_[id] = locate(xp, -1);
     KOfId_[id] = 0;  // it took no part in the last advance
-    if (explicitDrag_)
-    {
-        if (dragOfId_.size() < KOfId_.size())
-        {
-            dragOfId_.setSize(KOfId_.size(), Zero);
-            slipOfId_.setSize(KOfId_.size(), Zero);
-            flipsOfId_.setSize(KOfId_.size(), 0);
-        }
-        dragOfId_[id] = Zero;
-        slipOfId_[id] = Zero;
-        flipsOfId_[id] = 0;
-    }
+    coupling_->added(id, KOfId_.size());
 }
 
 
@@ -706,8 +642,6 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     couplingNumberCell_(-1),
     couplingWarned_(false),
     frozen_(false),
-    explicitDrag_(false),
-    explicitRatio_(0),
     globalCount_(0)
 {
     // A keyword given twice stops (OpenFOAM lets the last one win)
@@ -730,7 +664,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
             << exit(FatalIOError);
     }
     frozen_ = cd.onOff("frozenParticles", false);
-    explicitDrag_ = cd.choice("dragCoupling", "semiImplicit", {"semiImplicit", "explicit"}) == "explicit";
+    cd.choice("dragCoupling", "semiImplicit", momentumCoupling::modelNames());
+    coupling_ = momentumCoupling::New(couplingDict_, mesh_);
     // The models and their coefficient dictionaries, from the run-time
     // selection tables: <model>Coeffs only for the selected models (the
     // models check the keywords inside)
@@ -956,11 +891,7 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     }
     const string feedLine(boundary_->report());
     if (!feedLine.empty()) Info<< feedLine.c_str() << nl;
-    if (explicitDrag_)
-    {
-        Info<< "DEM: explicit drag, largest deltaT/(2 tau_m) "
-            << returnReduce(explicitRatio_, maxOp<scalar>()) << " (stable below 1)" << nl;
-    }
+    coupling_->report();
     if (exchange_)
     {
         const typename exchange::counters& c = exchange_->stats;

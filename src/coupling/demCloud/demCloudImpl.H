@@ -16,6 +16,7 @@ Description
 
 #include "demCloud.H"
 #include "dragModel.H"
+#include "momentumCoupling.H"
 #include "porosityModel.H"
 #include "particleBoundaryModel.H"
 #include "IOdictionary.H"
@@ -82,6 +83,8 @@ class demCloudImpl
     bool freshStart_;
 
     autoPtr<dragModel> drag_;
+    //- How the drag enters the DEM substeps and the fluid (dragCoupling)
+    autoPtr<momentumCoupling> coupling_;
     autoPtr<porosityModel> porosity_;
     //- What happens at the open patches (remove, recycle, feed)
     autoPtr<particleBoundaryModel> boundary_;
@@ -128,21 +131,6 @@ class demCloudImpl
     mutable bool couplingWarned_;
     //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
     bool frozen_;
-
-    // Explicit drag coupling (dragCoupling explicit)
-
-        //- The drag K (u_f - v) of the start of the fluid step is held
-        //  over all substeps and given to the fluid as an explicit source
-        bool explicitDrag_;
-        //- That drag per particle [N], by id
-        DynamicList<vector> dragOfId_;
-        //- Slip u_f - v at the start of the last fluid step, by id, and
-        //  the number of consecutive steps it reversed and grew
-        DynamicList<vector> slipOfId_;
-        DynamicList<label> flipsOfId_;
-        //- Largest deltaT/(2 tau_m) over the particles at the last step
-        //  (the explicit coupling's linear stability limit is 1)
-        scalar explicitRatio_;
 
     mutable vtk::seriesWriter series_;
 
@@ -209,13 +197,6 @@ class demCloudImpl
         vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
         //- wallProfile: the wall faces of the wall cells (collective)
         void findWallFaces();
-        //- Explicit drag: stop when a particle's slip reversed and grew
-        //  over consecutive fluid steps beyond the linear stability limit
-        void checkExplicitDrag
-        (
-            std::size_t i, const vector& slip, scalar ratio, scalar tauP,
-            scalar tauM, label celli
-        );
         void writeVtk() const;
         //- Parallel: keep the particles of this processor's sub-domain
         //  (each particle on exactly one processor), attach the exchange

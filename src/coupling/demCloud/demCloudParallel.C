@@ -262,7 +262,6 @@ public:
         }
 
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        const bool explicitDrag = c.explicitDrag_;
         for (label p = 0; p < nProcs_; ++p)
         {
             if (sendTo[p].empty()) continue;
@@ -284,10 +283,7 @@ public:
                 putVec<Dim>(os, r.dragImpulse);
                 // The coupling's own per-particle data of this fluid step
                 os << c.cellOfId_[id] << c.KOfId_[id] << c.uFluidOfId_[id];
-                if (explicitDrag)
-                {
-                    os << c.dragOfId_[id] << c.slipOfId_[id] << c.flipsOfId_[id];
-                }
+                c.coupling_->writeGrain(os, id);
             }
             os << label(historyTo[p].size());
             for (const label r : historyTo[p])
@@ -314,8 +310,7 @@ public:
             dem::ParticleRecord<Dim> record;
             label cell;
             scalar K;
-            vector uFluid, drag, slip;
-            label flips;
+            vector uFluid;
         };
         DynamicList<arrival> claimed;
         DynamicList<dem::ContactHistoryRecord> arrivingHistory;
@@ -342,10 +337,7 @@ public:
                 getVec<Dim>(is, r.externalForce);
                 getVec<Dim>(is, r.dragImpulse);
                 is >> oldCell >> a.K >> a.uFluid;
-                a.drag = Zero;
-                a.slip = Zero;
-                a.flips = 0;
-                if (explicitDrag) is >> a.drag >> a.slip >> a.flips;
+                c.coupling_->readGrain(is, id, c.KOfId_.size());
                 a.cell = c.search_.findCell(c.toFoamPoint(r.position), -1, true);
                 if (a.cell >= 0) claimed.append(a);
             }
@@ -401,18 +393,7 @@ public:
             c.cellOfId_[id] = a.cell;
             c.KOfId_[id] = a.K;
             c.uFluidOfId_[id] = a.uFluid;
-            if (explicitDrag)
-            {
-                if (c.dragOfId_.size() < c.KOfId_.size())
-                {
-                    c.dragOfId_.setSize(c.KOfId_.size(), Zero);
-                    c.slipOfId_.setSize(c.KOfId_.size(), Zero);
-                    c.flipsOfId_.setSize(c.KOfId_.size(), 0);
-                }
-                c.dragOfId_[id] = a.drag;
-                c.slipOfId_[id] = a.slip;
-                c.flipsOfId_[id] = a.flips;
-            }
+            c.coupling_->kept(id, c.KOfId_.size());
         }
         migration.arrivingHistory.assign(arrivingHistory.begin(), arrivingHistory.end());
         stats.migrated += nArriving;

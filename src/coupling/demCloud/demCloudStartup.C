@@ -681,8 +681,7 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
             << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
             << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
             << " the driving pressure"
-            << (explicitDrag_ ? "; with dragCoupling explicit (constant/couplingProperties),"
-                " try dragCoupling semiImplicit" : "") << exit(FatalError);
+            << coupling_->divergenceHint() << exit(FatalError);
     }
 }
 
