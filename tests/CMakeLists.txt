@@ -202,7 +202,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         overlapping overlappingRelaxed outsideMesh stepAboveCritical meshNotOneCellThick
         noWallPatches particlesMissing particlesTruncated particlesGarbage
         restartParticlesTruncated restartParticlesGarbage particleNaNVelocity
-        particleRunawayVelocity divergingRun dragCouplingUnknown
+        particleRunawayVelocity divergingRun dragCouplingUnknown dragCouplingWrongCase
         # issue 17
         emptyChannel lastGrainLeaves seedNoParticle seedKeywordMisspelt seedSubKeywordMisspelt
         demPropertiesMissing demPropertiesEmpty demPropertiesBrokenHeader
@@ -265,6 +265,9 @@ slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diff
 # frozen grains' drag, from it, is what particleDragCoeff holds)
 slurry_case_test(parallel_porosity_diffusion_exchange parallel/run -m porosity -p diffusion -c "smoothExchange true" -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
+# the same with dragCoupling explicit: the drag a grain held, its slip and
+# reversal count travel with it (the new owner gives the fluid that drag)
+slurry_case_test(parallel_migration_periodic_explicit parallel/run -m migration -t 1e-9 -d explicit)
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
 # open inlet and outlet on different processors: counts exact every step,
 # outflow removed, or re-injected at the inlet by the other processor
