@@ -144,6 +144,9 @@ slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
 # Hindered settling (periodic box, cv 0.03/0.06/0.12): Richardson-Zaki
 # exponent within 15% of Garside & Al-Dibouni
 slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
+# The same with the grains moved by the pressure of the step's end
+# (pressureCoupling implicit): a steady state, so the same exponent
+slurry_case_test(hinderedSettling_implicitPressure hinderedSettling/run -t 15 -e "pressureCoupling implicit;")
 # The coarse-grained exchange (diffusion over 3 grain diameters with
 # smoothExchange, tests/benchmarks/meshConvergence) keeps the tolerances on
 # the meshes of 2, 4, 8 (fixed bed) cells across the 4 mm channel: cells of
@@ -203,6 +206,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         noWallPatches particlesMissing particlesTruncated particlesGarbage
         restartParticlesTruncated restartParticlesGarbage particleNaNVelocity
         particleRunawayVelocity divergingRun dragCouplingUnknown dragCouplingWrongCase
+        pressureCouplingUnknown pressureImplicitnessAboveOne
         # issue 17
         emptyChannel lastGrainLeaves seedNoParticle seedKeywordMisspelt seedSubKeywordMisspelt
         demPropertiesMissing demPropertiesEmpty demPropertiesBrokenHeader
@@ -268,6 +272,13 @@ slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-
 # the same with dragCoupling explicit: the drag a grain held, its slip and
 # reversal count travel with it (the new owner gives the fluid that drag)
 slurry_case_test(parallel_migration_periodic_explicit parallel/run -m migration -t 1e-9 -d explicit)
+# pressureCoupling implicit: the correction moves the grains (and migrates
+# them); 2 ranks as serial. The correction turns the pressure's round-off
+# straight into displacement, so the migration scene's chaos grows faster
+# (1.5e-10 m after 30 steps against 1.2e-12 explicit; a serial restart of
+# the parallel output 1.4e-9 m): 1e-8 m there
+slurry_case_test(parallel_matches_serial_implicitPressure parallel/run -m match -t 1e-9 -f 2e-7 -e "pressureCoupling implicit;")
+slurry_case_test(parallel_migration_periodic_implicitPressure parallel/run -m migration -t 1e-8 -e "pressureCoupling implicit;")
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
 # open inlet and outlet on different processors: counts exact every step,
 # outflow removed, or re-injected at the inlet by the other processor

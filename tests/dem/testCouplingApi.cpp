@@ -255,6 +255,52 @@ TYPED_TEST(CouplingApi, contactDiagnosticsCountOverlaps)
     EXPECT_EQ(counts.particleParticle, 1u);
 }
 
+// The implicit pressure force's correction between advances: displace()
+// moves and kicks a grain without a rebuild when it stays within half the
+// skin, and the run then goes on as if the grain had been put there.
+TYPED_TEST(CouplingApi, displaceEqualsSettingTheState)
+{
+    constexpr int Dim = TypeParam::value;
+    System<Dim> moved = settlingPile<Dim>(24, 7);
+    System<Dim> set = settlingPile<Dim>(24, 7);
+    moved.advance(4.0e-6, 40);
+    set.advance(4.0e-6, 40);
+    const Vec<Dim> dx = 1.0e-3 * a * unit<Dim>(0), dv = 1.0e-3 * unit<Dim>(1);
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+        moved.displace(i, dx, dv);
+        set.setPosition(i, set.positions()[i] + dx);
+        set.setVelocity(i, set.velocities()[i] + dv);
+    }
+    moved.advance(4.0e-6, 40);
+    set.advance(4.0e-6, 40);
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+        const std::size_t j = set.indexOf(moved.ids()[i]);
+        ASSERT_LT(j, set.size());
+        EXPECT_LT((moved.positions()[i] - set.positions()[j]).norm(), 1e-12 * a)
+            << "id " << moved.ids()[i];
+        EXPECT_LT((moved.velocities()[i] - set.velocities()[j]).norm(), 1e-9)
+            << "id " << moved.ids()[i];
+    }
+}
+
+// Moved beyond half the skin, the grain's new neighbours are found.
+TYPED_TEST(CouplingApi, displaceBeyondTheSkinRebuilds)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.contact.lubrication = false;
+    System<Dim> system(config);
+    system.addParticle(0, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, a, density);
+    system.addParticle(1, 10.0 * a * unit<Dim>(0), Vec<Dim>::Zero(), a, a, density);
+    system.advance(1.0e-9, 1);
+    EXPECT_EQ(system.contactCounts().particleParticle, 0u);
+    // Particle 0 to 1.9 radii from particle 1: overlapping by 0.1 radius
+    const std::size_t i = system.indexOf(0);
+    system.displace(i, 8.1 * a * unit<Dim>(0), Vec<Dim>::Zero());
+    system.advance(1.0e-9, 1);
+    EXPECT_EQ(system.contactCounts().particleParticle, 1u);
+}
+
 TYPED_TEST(CouplingApi, nonFiniteStateNamesParticle)
 {
     constexpr int Dim = TypeParam::value;

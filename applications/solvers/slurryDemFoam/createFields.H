@@ -175,3 +175,14 @@ if (hasParticles)
         porosity, particleDragCoeff, particleForceExplicit
     });
 }
+
+// pressureCoupling implicit (couplingProperties): the pressure the grains
+// felt over the step and their displacement per unit pressure gradient
+const bool implicitPressure = particles && particles->implicitPressure();
+volScalarField pSeen("pSeen", p);
+volScalarField solidMobility
+(
+    IOobject("solidMobility", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh, dimensionedScalar(dimTime, Zero), calculatedFvPatchScalarField::typeName
+);
+surfaceScalarField solidMobilityf("solidMobilityf", fvc::interpolate(solidMobility));

@@ -36,20 +36,38 @@ Description
             fvc::ddt(porosity) + fvc::div(porosityf*phiHbyA)
         );
 
+        // pressureCoupling implicit: the grains' displacement shares the
+        // volume balance (demCloudPressure.C)
+        tmp<fvScalarMatrix> tmEqn;
+        if (implicitPressure)
+        {
+            tmEqn = fvm::laplacian(solidMobilityf, p);
+            pEqn += tmEqn() - fvc::laplacian(solidMobilityf, pSeen);
+        }
+
         pEqn.setReference(pRefCell, pRefValue);
 
         pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
 
         if (pimple.finalNonOrthogonalIter())
         {
-            phi = phiHbyA - pEqn.flux()/porosityf;
+            // The fluid's share of the flux
+            const surfaceScalarField fluidFlux
+            (
+                implicitPressure ? pEqn.flux() - tmEqn().flux() : pEqn.flux()
+            );
+            phi = phiHbyA - fluidFlux/porosityf;
 
             p.relax();
 
             U = HbyA
-              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/porosityf)/rAUf);
+              + rAU*fvc::reconstruct((phiForces - fluidFlux/porosityf)/rAUf);
             U.correctBoundaryConditions();
             fvOptions.correct(U);
+            if (implicitPressure && pimple.finalInnerIter())
+            {
+                particles->correctForPressure(p - pSeen);
+            }
         }
     }
     porosityPhi = porosityf*phi;

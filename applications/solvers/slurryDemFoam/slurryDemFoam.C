@@ -90,7 +90,13 @@ int main(int argc, char *argv[])
 
         if (particles)
         {
+            if (implicitPressure) pSeen = p;
             particles->evolve();
+            if (implicitPressure)
+            {
+                particles->solidMobility(solidMobility);
+                solidMobilityf = fvc::interpolate(solidMobility);
+            }
         }
 
         porosityf = fvc::interpolate(porosity);

@@ -107,6 +107,27 @@ public:
     virtual label size() const = 0;
 
 
+    // Implicit pressure force (pressureCoupling implicit in
+    // couplingProperties): the grains' displacement answers the pressure
+    // of the end of the fluid step, not that of its start
+
+        //- Whether the pressure equation takes the grains' response
+        virtual bool implicitPressure() const = 0;
+
+        //- The grains' displacement per unit of kinematic pressure
+        //  gradient over the last fluid step, as a volume flux
+        //  coefficient [s] per cell: sum over the cell's grains of
+        //  (V_p/V_cell) rho V_p D_p/deltaT, D_p the displacement of the
+        //  grain under a unit force held over the step with its drag
+        //  relaxation (deltaT^2/(2 m) without drag)
+        virtual void solidMobility(volScalarField& mobility) const = 0;
+
+        //- Move the grains by their response to the pressure change
+        //  pCorrection (new less the one they felt) over the last step,
+        //  then locate them and map the porosity again
+        virtual void correctForPressure(const volScalarField& pCorrection) = 0;
+
+
     // Particle data for function objects and utilities (copies, in the
     // DEM's current order; 2D centres on the slab's mid-plane). Parallel
     // runs: this processor's owned particles and counts (sum them; a

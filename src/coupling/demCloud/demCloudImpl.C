@@ -134,6 +134,7 @@ void spinFromFoam(const Foam::vector& w, slurry::dem::Vec3& s) { s = slurry::dem
 #include "demCloudStartup.C"
 #include "demCloudIO.C"
 #include "demCloudExchange.C"
+#include "demCloudPressure.C"
 
 
 template<int Dim>
@@ -642,6 +643,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     couplingNumberCell_(-1),
     couplingWarned_(false),
     frozen_(false),
+    implicitPressure_(false),
+    pressureTheta_(1),
     globalCount_(0)
 {
     // A keyword given twice stops (OpenFOAM lets the last one win)
@@ -666,6 +669,8 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     frozen_ = cd.onOff("frozenParticles", false);
     cd.choice("dragCoupling", "semiImplicit", momentumCoupling::modelNames());
     coupling_ = momentumCoupling::New(couplingDict_, mesh_);
+    implicitPressure_ = cd.choice("pressureCoupling", "explicit", {"explicit", "implicit"}) == "implicit";
+    pressureTheta_ = cd.number("pressureImplicitness", 1, {0, 1, false, false}, "theta, the share of the end-of-step pressure in the grains' force");
     // The models and their coefficient dictionaries, from the run-time
     // selection tables: <model>Coeffs only for the selected models (the
     // models check the keywords inside)
@@ -777,7 +782,13 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
         << mesh_.time().deltaTValue()/nSubsteps_ << " s (" << nSubsteps_
         << " per fluid step), critical step "
         << returnReduce(limit.criticalStep, minOp<scalar>()) << " s ("
-        << limit.mechanism.c_str() << ")" << nl << endl;
+        << limit.mechanism.c_str() << ")" << nl;
+    if (implicitPressure_)
+    {
+        Info<< "DEM: pressureCoupling implicit, pressureImplicitness " << pressureTheta_
+            << " (the grains' displacement shares the pressure equation)" << nl;
+    }
+    Info<< endl;
 
     // Continue an existing particle series (restart), dropping later files
     const fileName seriesFile(mesh_.time().globalPath()/"VTK"/"particles"/"particles.vtp");

@@ -131,6 +131,12 @@ class demCloudImpl
     mutable bool couplingWarned_;
     //- Particles held fixed (fixed-bed flows): drag exchanged, no motion
     bool frozen_;
+    //- pressureCoupling implicit: see demCloud::correctForPressure
+    bool implicitPressure_;
+    scalar pressureTheta_;
+    //- Displacement of particle i under a unit force held over deltaT
+    //  (drag relaxation K/m over the step), and its velocity change
+    void unitForceResponse(std::size_t i, scalar dt, scalar& dx, scalar& dv) const;
 
     mutable vtk::seriesWriter series_;
 
@@ -256,6 +262,9 @@ public:
 
     void evolve();
     void updateCouplingFields();
+    bool implicitPressure() const { return implicitPressure_; }
+    void solidMobility(volScalarField& mobility) const;
+    void correctForPressure(const volScalarField& pCorrection);
     label size() const { return label(system_->size()); }
     labelList ids() const;
     pointField positions() const;

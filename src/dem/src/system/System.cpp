@@ -170,6 +170,21 @@ void System<Dim>::setPosition(std::size_t i, const Vector& position)
 }
 
 template <int Dim>
+void System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
+{
+    if (i >= size()) throw std::out_of_range("displace: bad index");
+    Vector x = particles_.position[i] + dx;
+    box_.wrap(x);
+    particles_.position[i] = x;
+    particles_.velocity[i] += dv;
+    forcesValid_ = false;
+    // Beyond half the skin from its place at the last build (or wrapped
+    // through a periodic side) the list might miss a pair: rebuild
+    const auto& ref = neighbours_.referencePosition;
+    if (i >= ref.size() || (x - ref[i]).squaredNorm() > 0.25 * skin() * skin()) listValid_ = false;
+}
+
+template <int Dim>
 void System<Dim>::ensureFluidArrays()
 {
     if (particles_.hasFluidForces() || particles_.size() == 0) return;

@@ -95,6 +95,11 @@ public:
     void setVelocity(std::size_t i, const Vector& velocity);
     void setAngularVelocity(std::size_t i, const Spin<Dim>& omega);
     void setPosition(std::size_t i, const Vector& position);
+    // A correction between advances (the coupling's implicit pressure
+    // force): x += dx, v += dv. The neighbour list stays (the next advance
+    // measures the displacement from the list's reference positions); the
+    // forces are evaluated again at the next advance.
+    void displace(std::size_t i, const Vector& dx, const Vector& dv);
 
     // ---- fluid coupling ------------------------------------------------
     // Fluid force on particle i held over the next advance:
@@ -103,6 +108,12 @@ public:
     // explicit rest (pressure gradient, ...). Stays set until changed.
     void setFluidForce(std::size_t i, double dragCoefficient, const Vector& fluidVelocity,
                        const Vector& externalForce);
+    // The drag coefficient K the substeps integrate for particle i (0
+    // without fluid forces, or with the drag held as a force)
+    double dragCoefficient(std::size_t i) const
+    {
+        return particles_.hasFluidForces() ? particles_.dragCoefficient[i] : 0.0;
+    }
     // Drag K (u_f - v) actually applied to particle i, averaged over the
     // last advance (impulse / dtFluid): the fluid gets exactly minus this.
     Vector averageDragForce(std::size_t i) const;
