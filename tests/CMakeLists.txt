@@ -276,8 +276,9 @@ slurry_case_test(parallel_migration_periodic_explicit parallel/run -m migration 
 # them); 2 ranks as serial. The correction turns the pressure's round-off
 # straight into displacement, so the migration scene's chaos grows faster
 # (1.5e-10 m after 30 steps against 1.2e-12 explicit; a serial restart of
-# the parallel output 1.4e-9 m): 1e-8 m there
-slurry_case_test(parallel_matches_serial_implicitPressure parallel/run -m match -t 1e-9 -f 2e-7 -e "pressureCoupling implicit;")
+# the parallel output 1.4e-9 m; the match scene 2.2e-9 m after 40 steps
+# against 5e-11 explicit): 1e-8 m
+slurry_case_test(parallel_matches_serial_implicitPressure parallel/run -m match -t 1e-8 -f 2e-7 -e "pressureCoupling implicit;")
 slurry_case_test(parallel_migration_periodic_implicitPressure parallel/run -m migration -t 1e-8 -e "pressureCoupling implicit;")
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
 # open inlet and outlet on different processors: counts exact every step,

@@ -134,9 +134,11 @@ class demCloudImpl
     //- pressureCoupling implicit: see demCloud::correctForPressure
     bool implicitPressure_;
     scalar pressureTheta_;
-    //- Displacement of particle i under a unit force held over deltaT
-    //  (drag relaxation K/m over the step), and its velocity change
-    void unitForceResponse(std::size_t i, scalar dt, scalar& dx, scalar& dv) const;
+    //- For each particle in a cell: visit(i, cell, V_p, dx, dv), dx and
+    //  dv its displacement and velocity change under a unit force held
+    //  over the fluid step, with its drag relaxation
+    template<class Visit>
+    void forEachPressureResponse(Visit&& visit) const;
 
     mutable vtk::seriesWriter series_;
 

@@ -25,28 +25,35 @@ Description
 \*---------------------------------------------------------------------------*/
 
 template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::unitForceResponse
-(
-    std::size_t i, scalar dt, scalar& dx, scalar& dv
-) const
+template<class Visit>
+void Foam::slurry::demCloudImpl<Dim>::forEachPressureResponse(Visit&& visit) const
 {
     // m dv/dt = F - K v: v(dt) = (F/K)(1 - e^-x), x(dt) = (F/K)(dt - (1 -
     // e^-x) m/K), x = K dt/m; dx/F = (dt^2/m) (1 - (1 - e^-x)/x)/x, which
     // tends to dt^2/(2 m) (no drag, or dragCoupling explicit, where the
     // substeps hold the drag as a force: K = 0 for them)
-    const scalar m = system_->particleMass(i);
-    const scalar K = system_->dragCoefficient(i);
-    const scalar x = K*dt/m;
-    if (x < 1e-4)
+    const scalar dt = mesh_.time().deltaTValue();
+    const auto& ids = system_->ids();
+    const auto& r = system_->radii();
+    for (std::size_t i = 0; i < system_->size(); ++i)
     {
-        dx = dt*dt/m*(0.5 - x/6);
-        dv = dt/m*(1 - 0.5*x);
-    }
-    else
-    {
-        const scalar relaxed = -std::expm1(-x);   // 1 - e^-x
-        dx = dt*dt/m*(1 - relaxed/x)/x;
-        dv = dt/m*relaxed/x;
+        const label c = cellOfId_[ids[i]];
+        if (c < 0) continue;
+        const scalar m = system_->particleMass(i);
+        const scalar x = system_->dragCoefficient(i)*dt/m;
+        scalar dx, dv;
+        if (x < 1e-4)
+        {
+            dx = dt*dt/m*(0.5 - x/6);
+            dv = dt/m*(1 - 0.5*x);
+        }
+        else
+        {
+            const scalar relaxed = -std::expm1(-x);   // 1 - e^-x
+            dx = dt*dt/m*(1 - relaxed/x)/x;
+            dv = dt/m*relaxed/x;
+        }
+        visit(i, c, sphereVolume(r[i]), dx, dv);
     }
 }
 
@@ -61,17 +68,13 @@ void Foam::slurry::demCloudImpl<Dim>::solidMobility(volScalarField& mobility) co
         const scalar dt = mesh_.time().deltaTValue();
         const scalar rho = fields_.rho.value();
         const scalarField& V = mesh_.V();
-        const auto& ids = system_->ids();
-        const auto& r = system_->radii();
-        for (std::size_t i = 0; i < system_->size(); ++i)
-        {
-            const label c = cellOfId_[ids[i]];
-            if (c < 0) continue;
-            scalar dx, dv;
-            unitForceResponse(i, dt, dx, dv);
-            const scalar Vp = sphereVolume(r[i]);
-            M[c] += pressureTheta_*Vp/V[c]*rho*Vp*dx/dt;
-        }
+        forEachPressureResponse
+        (
+            [&](std::size_t, label c, scalar Vp, scalar dx, scalar)
+            {
+                M[c] += pressureTheta_*Vp/V[c]*rho*Vp*dx/dt;
+            }
+        );
     }
     mobility.correctBoundaryConditions();
 }
@@ -82,19 +85,15 @@ void Foam::slurry::demCloudImpl<Dim>::correctForPressure(const volScalarField& p
 {
     if (frozen_) return;
     const volVectorField gradp(fvc::grad(pCorrection));
-    const scalar dt = mesh_.time().deltaTValue();
     const scalar rho = fields_.rho.value();
-    const auto& ids = system_->ids();
-    const auto& r = system_->radii();
-    for (std::size_t i = 0; i < system_->size(); ++i)
-    {
-        const label c = cellOfId_[ids[i]];
-        if (c < 0) continue;
-        scalar dx, dv;
-        unitForceResponse(i, dt, dx, dv);
-        const vector F(-pressureTheta_*rho*sphereVolume(r[i])*gradp[c]);
-        system_->displace(i, toDem(dx*F), toDem(dv*F));
-    }
+    forEachPressureResponse
+    (
+        [&](std::size_t i, label c, scalar Vp, scalar dx, scalar dv)
+        {
+            const vector F(-pressureTheta_*rho*Vp*gradp[c]);
+            system_->displace(i, toDem(dx*F), toDem(dv*F));
+        }
+    );
     // Located as after the substeps: a grain moved into another
     // processor's cells migrates, one through an open patch leaves
     // (counted), one through a wall stops the run
