@@ -218,7 +218,9 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
         turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
         turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
-        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge)
+        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge
+        # red team 2: vectors, transportProperties, the wall law's dictionary
+        seedVelocityNotVector seedRegionTwoComponents)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

@@ -17,6 +17,7 @@ Description
     - a number is one finite number token in its range;
     - an integer refuses a non-integer (nSubsteps 100.9) instead of
       truncating it;
+    - a vector is ( x y z ), three finite numbers, none beyond its bound;
     - a switch is true/false/on/off/yes/no;
     - a choice is one of its words;
     - a keyword given twice is refused: checkDuplicates(file) scans the
@@ -394,7 +395,24 @@ public:
     {
         allow(key);
         if (!found(key)) return deflt;
-        const vector v(dict_.get<vector>(key, keyType::LITERAL));
+        // ( x y z ): three number tokens (a word, nan, two or four
+        // components would stop in OpenFOAM's reader naming no range)
+        const ITstream& is = tokens(key);
+        const bool shaped = is.size() == 5 && is[0].isPunctuation()
+            && is[0].pToken() == token::BEGIN_LIST && is[4].isPunctuation()
+            && is[4].pToken() == token::END_LIST
+            && is[1].isNumber() && is[2].isNumber() && is[3].isNumber();
+        if (!shaped)
+        {
+            OStringStream found;
+            forAll(is, i) found << (i ? " " : "") << is[i];
+            FatalIOErrorInFunction(dict_)
+                << "keyword " << key << " = " << found.str().c_str() << " in " << dict_.name()
+                << " is not one vector of three finite numbers (x y z); valid components in ["
+                << -maxMag << ", " << maxMag << "]" << whatText(what).c_str()
+                << exit(FatalIOError);
+        }
+        const vector v(is[1].number(), is[2].number(), is[3].number());
         for (direction k = 0; k < vector::nComponents; ++k)
         {
             if (!std::isfinite(v[k]) || mag(v[k]) > maxMag)
