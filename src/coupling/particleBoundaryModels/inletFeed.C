@@ -5,6 +5,7 @@
 
 #include "inletFeed.H"
 #include "demSettings.H"
+#include "checkedDict.H"
 #include "addToRunTimeSelectionTable.H"
 #include "surfaceFields.H"
 #include "volFields.H"
@@ -109,20 +110,41 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     {
         ramp_ = Function1<scalar>::New("ramp", coeffs);
     }
+    checkedDict cd(coeffs);
     if (givenVelocity_)
     {
-        velocity_ = coeffs.get<vector>("velocity");
+        // The limit of the runaway check of a grain (demCloudImpl)
+        velocity_ = cd.vectorValue("velocity", Zero, 1e4, "m/s, the fed grains' velocity");
+        checkInPlane(coeffs, velocity_);
     }
-    seed_ = label(readScalar(coeffs, "seed", 1, 0, labelMax/2, false, false, "random seed"));
-    insertionLength_ = readScalar(coeffs, "insertionLength", 2*diameter_.maxDiameter(), 0, GREAT,
-        true, false, "m, depth of the insertion zone behind the inlet");
-    maxAttempts_ = label(readScalar(coeffs, "maxAttempts", 100, 1, 1e6, false, false,
-        "positions tried per grain and step"));
+    seed_ = cd.integer("seed", 1, 0, labelMax/2, "random seed");
+    maxAttempts_ = cd.integer("maxAttempts", 100, 1, 1000000, "positions tried per grain and step");
     templateLength_ = readScalar(coeffs, "templateLength", 20*diameter_.maxDiameter(),
         4*diameter_.maxDiameter(), GREAT, false, false,
         "m, least length of the packed template along the flow, 4 largest diameters at least");
 
     gatherInlet();
+    checkGrainsFit(coeffs);
+    if (!packed_)
+    {
+        // The zone must lie in the mesh: a candidate deeper than the mesh
+        // is never placed, and the feed would be blocked in silence
+        const scalar room = depthBehindInlet() - diameter_.maxDiameter();
+        insertionLength_ = cd.number
+        (
+            "insertionLength", min(2*diameter_.maxDiameter(), room), {0, max(room, SMALL), true, false},
+            "m, depth of the insertion zone behind the inlet: at most the mesh's depth behind"
+            " the inlet less the largest diameter; default 2 largest diameters"
+        );
+        if (!(insertionLength_ > 0))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "the mesh is " << depthBehindInlet() << " m deep behind patch "
+                << mesh_.boundaryMesh()[inletPatch_].name() << ", less than the largest fed"
+                << " diameter " << diameter_.maxDiameter() << " m (diameter in "
+                << coeffs.name() << "): valid, a mesh longer than a grain" << exit(FatalIOError);
+        }
+    }
     if (givenVelocity_)
     {
         const scalar Q = sum(faceInflow());
@@ -149,10 +171,13 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     Info<< "particleBoundaryModel feed: cv " << concentration_ << " of the incoming slurry"
         << " (sphere volume over " << (mesh_.nSolutionD() == 2 ? "slab" : "mixture")
         << " volume) through patch " << mesh_.boundaryMesh()[inletPatch_].name()
-        << " from t = " << startTime_ << " s" << (ramp_.valid() ? ", ramp " + ramp_->type() : word())
-        << ", velocity " << (givenVelocity_ ? "given" : "of the fluid") << ", diameter "
-        << diameter_.description().c_str() << ", insertion zone " << insertionLength_
-        << " m deep, seed " << seed_ << nl;
+        << " from t = " << startTime_ << " s";
+    // (a string, not a word, would be printed in quotes)
+    if (ramp_.valid()) Info<< ", ramp " << ramp_->type().c_str();
+    Info<< ", velocity " << (givenVelocity_ ? "given" : "of the fluid") << ", diameter "
+        << diameter_.description().c_str();
+    if (!packed_) Info<< ", insertion zone " << insertionLength_ << " m deep";
+    Info<< ", seed " << seed_ << nl;
 }
 
 
@@ -241,6 +266,81 @@ Foam::slurry::particleBoundaryModels::inletFeed::faceInflow() const
     Pstream::gatherList(all); Pstream::scatterList(all);
     forAll(q, k) q[k] = all[faceProc_[k]][faceLocal_[k]];
     return q;
+}
+
+
+Foam::scalar Foam::slurry::particleBoundaryModels::inletFeed::depthBehindInlet() const
+{
+    const vector inward = -faceAreas_[0]/mag(faceAreas_[0]);
+    scalar plane = GREAT;
+    for (const triangle& tri : triangles_)
+    {
+        for (const point& p : {tri.a, tri.b, tri.c}) plane = min(plane, p & inward);
+    }
+    return gMax(mesh_.points() & inward) - plane;
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::checkGrainsFit
+(
+    const dictionary& coeffs
+) const
+{
+    // The inlet's extent across the flow (in a 2D mesh's plane): a grain
+    // as wide never finds a place its radius from the walls, and the feed
+    // would be blocked at every step
+    const vector inward = -faceAreas_[0]/mag(faceAreas_[0]);
+    const Vector<label>& D = mesh_.solutionD();
+    scalar width = GREAT;
+    for (direction k = 0; k < vector::nComponents; ++k)
+    {
+        if (D[k] < 0) continue;
+        vector e(Zero);
+        e[k] = 1;
+        e -= (e & inward)*inward;
+        if (mag(e) < 1e-6) continue;
+        e /= mag(e);
+        scalar lo = GREAT, hi = -GREAT;
+        for (const triangle& tri : triangles_)
+        {
+            for (const point& p : {tri.a, tri.b, tri.c})
+            {
+                lo = min(lo, p & e);
+                hi = max(hi, p & e);
+            }
+        }
+        width = min(width, hi - lo);
+    }
+    if (diameter_.maxDiameter() >= width)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "keyword diameter in " << coeffs.name() << ": the largest fed grain, "
+            << diameter_.maxDiameter() << " m, is not narrower than patch "
+            << mesh_.boundaryMesh()[inletPatch_].name() << ", " << width << " m across:"
+            << " it never finds a place (no grain may be as wide as the channel); valid,"
+            << " diameters below " << width << " m" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::checkInPlane
+(
+    const dictionary& coeffs, const vector& v
+) const
+{
+    if (mesh_.nSolutionD() != 2) return;
+    const Vector<label>& D = mesh_.solutionD();
+    for (direction k = 0; k < vector::nComponents; ++k)
+    {
+        if (D[k] < 0 && v[k] != 0)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "keyword velocity = " << v << " in " << coeffs.name() << " has a component "
+                << v[k] << " m/s along " << vector::componentNames[k] << ", the empty direction"
+                << " of this 2D mesh: valid, a velocity in the mesh's plane ("
+                << vector::componentNames[k] << " component 0)" << exit(FatalIOError);
+        }
+    }
 }
 
 

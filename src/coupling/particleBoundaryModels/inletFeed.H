@@ -19,15 +19,21 @@ Description
             ramp            linearRamp; // optional Function1 of time
             rampCoeffs      { start 0; duration 0.05; }  // multiplies cv,
                                         // its values must lie in [0, 1]
-            velocity        (0.5 0 0);  // optional [m/s]; default the fluid's
+            velocity        (0.5 0 0);  // optional [m/s], into the mesh,
+                                        // components within 1e4, none
+                                        // along a 2D mesh's empty one;
+                                        // default the fluid's
             diameter        { type fixed; value 0.6e-3; }  // as seedParticles:
                                         // fixed | uniform | normal
-            seed            1;          // random positions and sizes, >= 0
+            seed            1;          // random positions and sizes, an
+                                        // integer >= 0
             placement       random;     // random (default) | packed
             // placement random only:
             insertionLength 1.2e-3;     // [m] depth of the zone behind the
                                         // inlet where grains are placed,
-                                        // default 2 largest diameters
+                                        // default 2 largest diameters;
+                                        // > 0, at most the mesh's depth
+                                        // behind the inlet less one
             maxAttempts     100;        // positions tried per grain and
                                         // step, [1, 1e6]
             // placement packed only:
@@ -231,6 +237,13 @@ class inletFeed
     void gatherInlet();
     //- Per face of the sorted list, its inflow [m3/s] (all processors)
     scalarField faceInflow() const;
+    //- The mesh's extent behind the inlet along its inward normal [m]
+    //  (all processors)
+    scalar depthBehindInlet() const;
+    //- The largest grain narrower than the inlet across the flow
+    void checkGrainsFit(const dictionary& coeffs) const;
+    //- 2D: a given velocity has no component along the empty direction
+    void checkInPlane(const dictionary& coeffs, const vector& v) const;
     //- A random position for a grain of radius r
     point candidate(Random& rnd, const scalarField& cdf, scalar r) const;
     //- Which processor adds a grain of radius r at x: the lowest that
