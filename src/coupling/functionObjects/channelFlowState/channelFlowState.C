@@ -150,7 +150,48 @@ bool Foam::functionObjects::channelFlowState::read(const dictionary& dict)
     startupTime_ = cd.number("startupTime", start, {0, GREAT, false, true}, "s, no window before");
     cd.checkUnknown();
     windowStart_ = startupTime_;
+    warnUndecidable(dict);
     return true;
+}
+
+
+void Foam::functionObjects::channelFlowState::warnUndecidable(const dictionary& dict) const
+{
+    // Legal (a short run of a long case), but the state would stay
+    // undecided, or no clog be found, without a word until the end
+    const scalar start = time_.startTime().value();
+    const scalar end = time_.endTime().value();
+    const scalar need = max(startupTime_, start) + 2*averagingWindow_;
+    const scalar room = end - max(startupTime_, start);
+    if (room <= 0)
+    {
+        IOWarningInFunction(dict)
+            << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
+            << startupTime_ << " s is not before endTime " << end << " s: no averagingWindow"
+            << " ends in this run, and the state stays undecided (clogs are still found)."
+            << " For a state: startupTime at most endTime - 2 x averagingWindow = "
+            << end - 2*averagingWindow_ << " s, or a later endTime" << endl;
+    }
+    else if (need > end + timeTol*max(mag(end), averagingWindow_))
+    {
+        IOWarningInFunction(dict)
+            << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
+            << startupTime_ << " s + 2 x averagingWindow " << averagingWindow_ << " s = "
+            << need << " s is beyond endTime " << end << " s: the state needs two whole windows"
+            << " and stays undecided in this run (clogs are still found). For a state: "
+            << "averagingWindow at most (endTime - max(startupTime, startTime))/2 = "
+            << 0.5*room << " s, or a later endTime"
+            << endl;
+    }
+    if (clogDuration_ > end - start + timeTol*max(mag(end), clogDuration_))
+    {
+        IOWarningInFunction(dict)
+            << type() << ' ' << name() << " in " << dict.name() << ": clogDuration "
+            << clogDuration_ << " s is longer than the run (startTime " << start
+            << " s to endTime " << end << " s): no pack can last it, so no clog and no front"
+            << " stall can be found in this run. For them: clogDuration at most "
+            << end - start << " s, or a later endTime" << endl;
+    }
 }
 
 

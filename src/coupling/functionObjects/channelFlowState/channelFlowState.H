@@ -39,7 +39,11 @@ Description
                     at rest below the pack concentration);
       intermittent  otherwise: moving but not steady (stop-go: packs that
                     form and release, a front stalling and restarting);
-      undecided     fewer than two complete windows and no clog.
+      undecided     fewer than two complete windows and no clog. A run
+                    whose endTime leaves no room for two windows after
+                    startupTime (or for a pack to last clogDuration) is
+                    warned of at start, naming the keywords and the
+                    largest value that fits.
 
     Files under postProcessing/<name>/<startTime>/:
       <name>.dat   every write: time front travelled sand N packs packFrom
@@ -174,6 +178,9 @@ private:
         void writePack(const pack& k, const scalar released);
         string summary() const;
         void writeFlowState() const;
+        //- Warn when the run is too short for two windows after
+        //  startupTime, or for a pack to last clogDuration
+        void warnUndecidable(const dictionary& dict) const;
 
         channelFlowState(const channelFlowState&) = delete;
         void operator=(const channelFlowState&) = delete;
