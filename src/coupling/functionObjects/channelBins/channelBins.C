@@ -34,6 +34,37 @@ Foam::wordList Foam::slurry::channelBins::keywords()
 }
 
 
+Foam::vector Foam::slurry::channelBins::readDirection(checkedDict& dict, const fvMesh& mesh)
+{
+    const vector given(dict.vectorValue("direction", vector(1, 0, 0), GREAT, "the channel's axis"));
+    // Scaled by its largest component first: a tiny vector is no zero one
+    const scalar largest = cmptMax(cmptMag(given));
+    if (!(largest > 0))
+    {
+        FatalIOErrorInFunction(dict.dict())
+            << "keyword direction " << given << " in " << dict.dict().name()
+            << ": valid, a nonzero vector" << exit(FatalIOError);
+    }
+    vector d(given/largest);
+    d /= mag(d);
+    // 2D: the mesh has no extent to bin along the empty direction (one cell
+    // thick): every grain would fall in the bins of the slab's thickness
+    const Vector<label>& dims = mesh.geometricD();
+    for (Foam::direction k = 0; k < vector::nComponents; ++k)
+    {
+        if (dims[k] < 0 && mag(d[k]) > 1e-9)
+        {
+            FatalIOErrorInFunction(dict.dict())
+                << "keyword direction = " << given << " is along "
+                << vector::componentNames[k] << ", an empty direction of this 2D mesh:"
+                << " valid, a direction in the mesh's plane (" << vector::componentNames[k]
+                << " component 0), in " << dict.dict().name() << exit(FatalIOError);
+        }
+    }
+    return d;
+}
+
+
 void Foam::slurry::channelBins::read(checkedDict& dict, const fvMesh& mesh)
 {
     // Bins of grains: a run of water only has none (the function object
@@ -52,31 +83,7 @@ void Foam::slurry::channelBins::read(checkedDict& dict, const fvMesh& mesh)
             << dict.dict().dictName() << " from the functions, or give"
             << " constant/demProperties and the particles" << exit(FatalIOError);
     }
-    const vector given(dict.vectorValue("direction", vector(1, 0, 0), GREAT, "the channel's axis"));
-    // Scaled by its largest component first: a tiny vector is no zero one
-    const scalar largest = cmptMax(cmptMag(given));
-    if (!(largest > 0))
-    {
-        FatalIOErrorInFunction(dict.dict())
-            << "keyword direction " << given << " in " << dict.dict().name()
-            << ": valid, a nonzero vector" << exit(FatalIOError);
-    }
-    direction_ = given/largest;
-    direction_ /= mag(direction_);
-    // 2D: the mesh has no extent to bin along the empty direction (one cell
-    // thick): every grain would fall in the bins of the slab's thickness
-    const Vector<label>& dims = mesh.geometricD();
-    for (Foam::direction k = 0; k < vector::nComponents; ++k)
-    {
-        if (dims[k] < 0 && mag(direction_[k]) > 1e-9)
-        {
-            FatalIOErrorInFunction(dict.dict())
-                << "keyword direction = " << given << " is along "
-                << vector::componentNames[k] << ", an empty direction of this 2D mesh:"
-                << " valid, a direction in the mesh's plane (" << vector::componentNames[k]
-                << " component 0), in " << dict.dict().name() << exit(FatalIOError);
-        }
-    }
+    direction_ = readDirection(dict, mesh);
     nBins_ = dict.integer("nBins", 50, 1, 100000, "bins along direction");
     frontFraction_ = dict.number
     (

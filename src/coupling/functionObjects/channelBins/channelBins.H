@@ -71,6 +71,10 @@ public:
     //- The keywords read by read()
     static wordList keywords();
 
+    //- The unit vector of keyword direction (default x): nonzero, and in
+    //  a 2D mesh's plane
+    static vector readDirection(checkedDict& dict, const fvMesh& mesh);
+
     channelBins();
 
     //- Read direction, nBins, frontFraction through the checked reader

@@ -11,6 +11,8 @@
 #include "ListListOps.H"
 #include "OStringStream.H"
 #include "functionObjectKeywords.H"
+#include "checkedDict.H"
+#include "channelBins.H"
 
 namespace Foam
 {
@@ -36,88 +38,15 @@ Foam::List<T> gatherOnMaster(const Foam::List<T>& local)
     return ListListOps::combine<List<T>>(all, accessOp<List<T>>());
 }
 
-// Keywords of every function object (functionObject, timeControl, writeFile)
-const Foam::wordList commonKeywords(Foam::slurry::functionObjectKeywords());
-
-const Foam::wordList channelStatsKeywords
-({
-    "direction", "window", "section", "averagingWindow", "steadyTolerance",
-    "startupTime", "referenceTime", "clogFraction", "clogDuration",
-    "stopAtClog", "stopAtSteady", "progress", "nBins"
-});
-
 bool withinTolerance(const Foam::scalar a, const Foam::scalar b, const Foam::scalar tol)
 {
     return Foam::mag(a - b) <= tol*Foam::max(Foam::mag(a), Foam::mag(b));
-}
-
-// Words as one line: "(a b c)"
-Foam::string joined(const Foam::wordList& words)
-{
-    Foam::string s("(");
-    for (const Foam::word& w : words) s += (s.size() > 1 ? " " : "") + w;
-    return s + ")";
 }
 
 } // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::functionObjects::channelStats::checkKeywords
-(
-    const dictionary& dict
-) const
-{
-    for (const entry& e : dict)
-    {
-        const word& key = e.keyword();
-        if (!commonKeywords.found(key) && !channelStatsKeywords.found(key))
-        {
-            FatalIOErrorInFunction(dict)
-                << "channelStats " << name() << ": unknown keyword '" << key
-                << "'. Valid keywords: " << joined(channelStatsKeywords).c_str()
-                << " and the usual " << joined(commonKeywords).c_str()
-                << exit(FatalIOError);
-        }
-    }
-    if (dict.found("window"))
-    {
-        const dictionary& w = dict.subDict("window");
-        for (const entry& e : w)
-        {
-            if (e.keyword() != "min" && e.keyword() != "max")
-            {
-                FatalIOErrorInFunction(w)
-                    << "channelStats " << name() << ": unknown keyword '"
-                    << e.keyword() << "' in window. Valid keywords: (min max)"
-                    << exit(FatalIOError);
-            }
-        }
-    }
-}
-
-
-Foam::scalar Foam::functionObjects::channelStats::checkedScalar
-(
-    const dictionary& dict,
-    const word& key,
-    const scalar deflt,
-    const scalar lower,
-    const scalar upper
-) const
-{
-    const scalar value = dict.getOrDefault<scalar>(key, deflt);
-    if (value < lower || value > upper)
-    {
-        FatalIOErrorInFunction(dict)
-            << "channelStats " << name() << ": " << key << ' ' << value
-            << " out of range [" << lower << ", " << upper << ']'
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
 
 void Foam::functionObjects::channelStats::setGeometry
 (
@@ -295,7 +224,7 @@ Foam::functionObjects::channelStats::channelStats
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, name, dict),
+    writeFile(mesh_, name, name),
     direction_(1, 0, 0),
     window_(mesh_.bounds()),
     section_(0),
@@ -322,8 +251,15 @@ Foam::functionObjects::channelStats::channelStats
     refVolume_(0), refSandSum_(0), refDt_(0), referenceDone_(false),
     referenceFlux_(0), referenceSand_(0), clogFound_(false)
 {
+    // The file once the keywords are checked: a refused dictionary leaves
+    // no empty <name>.dat behind (writeFile's constructor from the
+    // dictionary would create it first)
     read(dict);
-    writeFileHeader(file());
+    if (writeToFile())
+    {
+        resetFile(name);
+        writeFileHeader(file());
+    }
 }
 
 
@@ -333,50 +269,65 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
-    checkKeywords(dict);
+    // Every keyword through checkedDict: ranges, integers, switches, and
+    // any other keyword refused with the list of the valid ones
+    slurry::checkedDict cd(dict);
+    for (const word& key : slurry::functionObjectKeywords()) cd.allow(key);
 
-    direction_ = dict.getOrDefault<vector>("direction", vector(1, 0, 0));
-    if (mag(direction_) < SMALL)
-    {
-        FatalIOErrorInFunction(dict)
-            << "channelStats " << name() << ": direction must not be zero"
-            << exit(FatalIOError);
-    }
-    direction_ /= mag(direction_);
+    // Nonzero and, in 2D, in the mesh's plane: along the empty direction a
+    // section is crossed by no grain
+    direction_ = slurry::channelBins::readDirection(cd, mesh_);
 
     window_ = mesh_.bounds();
-    if (dict.found("window"))
+    if (cd.found("window"))
     {
-        const dictionary& w = dict.subDict("window");
-        window_ = boundBox
-        (
-            w.getOrDefault<point>("min", window_.min()),
-            w.getOrDefault<point>("max", window_.max())
-        );
+        slurry::checkedDict w(cd.subDict("window", "the measurement box"));
+        const point lo(w.vectorValue("min", window_.min(), GREAT, "lower corner, m"));
+        const point hi(w.vectorValue("max", window_.max(), GREAT, "upper corner, m"));
+        w.checkUnknown();
+        window_ = boundBox(lo, hi);
     }
     setGeometry(dict);
 
     const scalar endTime = time_.endTime().value();
     const scalar span = max(endTime - time_.startTime().value(), SMALL);
-    section_ = dict.getOrDefault<scalar>("section", 0.5*(sMin_ + sMax_));
-    averagingWindow_ = checkedScalar(dict, "averagingWindow", 0.1*span, 0, GREAT);
-    steadyTolerance_ = checkedScalar(dict, "steadyTolerance", 0.02, 0, 1);
-    startupTime_ = checkedScalar(dict, "startupTime", time_.startTime().value(), 0, GREAT);
-    referenceTime_ = checkedScalar(dict, "referenceTime", 0.1*span, 0, GREAT);
-    clogFraction_ = checkedScalar(dict, "clogFraction", 0.1, 0, 1);
-    clogDuration_ = checkedScalar(dict, "clogDuration", 0.1*span, 0, GREAT);
-    stopAtClog_ = dict.getOrDefault<Switch>("stopAtClog", false);
-    stopAtSteady_ = dict.getOrDefault<Switch>("stopAtSteady", false);
-    progress_ = dict.getOrDefault<Switch>("progress", false);
-    nBins_ = label(checkedScalar(dict, "nBins", 20, 1, 1e6));
-
-    if (averagingWindow_ <= 0 || referenceTime_ <= 0 || clogDuration_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "channelStats " << name() << ": averagingWindow, referenceTime"
-            << " and clogDuration must be positive (seconds)"
-            << exit(FatalIOError);
-    }
+    // A section beyond the mesh is crossed by no grain: a flux of 0 and a
+    // clog found in silence
+    section_ = cd.number
+    (
+        "section", 0.5*(sMin_ + sMax_), {sMin_, sMax_, false, false},
+        "m along direction, within the mesh"
+    );
+    averagingWindow_ = cd.number
+    (
+        "averagingWindow", 0.1*span, {0, GREAT, true, true}, "s, the steady test's window"
+    );
+    steadyTolerance_ = cd.number
+    (
+        "steadyTolerance", 0.02, {0, 1, true, false}, "relative difference of two windows"
+    );
+    startupTime_ = cd.number
+    (
+        "startupTime", time_.startTime().value(), {0, GREAT, false, true},
+        "s, ignored by both detectors before"
+    );
+    referenceTime_ = cd.number
+    (
+        "referenceTime", 0.1*span, {0, GREAT, true, true}, "s, the reference flux's window"
+    );
+    clogFraction_ = cd.number
+    (
+        "clogFraction", 0.1, {0, 1, true, false}, "a clog: the flux below this of the reference"
+    );
+    clogDuration_ = cd.number
+    (
+        "clogDuration", 0.1*span, {0, GREAT, true, true}, "s, a clog lasts this long"
+    );
+    stopAtClog_ = cd.onOff("stopAtClog", false);
+    stopAtSteady_ = cd.onOff("stopAtSteady", false);
+    progress_ = cd.onOff("progress", false);
+    nBins_ = cd.integer("nBins", 20, 1, 1000000, "bins along direction for the clog's stretch");
+    cd.checkUnknown();
     steadyStart_ = startupTime_;
 
     Info<< type() << ' ' << name() << ": window " << window_

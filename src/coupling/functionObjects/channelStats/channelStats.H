@@ -165,16 +165,6 @@ class channelStats
 
     // Private Member Functions
 
-        void checkKeywords(const dictionary& dict) const;
-        //- A scalar keyword with its default, stopping outside [lower, upper]
-        scalar checkedScalar
-        (
-            const dictionary& dict,
-            const word& key,
-            const scalar deflt,
-            const scalar lower,
-            const scalar upper
-        ) const;
         void setGeometry(const dictionary& dict);
         void writeFileHeader(Ostream& os);
 
