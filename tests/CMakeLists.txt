@@ -220,7 +220,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
         freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge
         # red team 2: vectors, transportProperties, the wall law's dictionary
-        seedVelocityNotVector seedRegionTwoComponents)
+        seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

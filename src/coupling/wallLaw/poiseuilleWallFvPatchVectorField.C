@@ -5,6 +5,7 @@
 
 #include "poiseuilleWallFvPatchVectorField.H"
 #include "channelWalls.H"
+#include "checkedDict.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * * * Private  * * * * * * * * * * * * * * * * //
@@ -55,11 +56,34 @@ Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
 (
     const fvPatch& p,
     const DimensionedField<vector, volMesh>& iF,
-    const dictionary&
+    const dictionary& dict
 )
 :
     poiseuilleWallFvPatchVectorField(p, iF)
-{}
+{
+    // The condition takes no coefficient: any other keyword (a typo, a
+    // moving wall's value) would be ignored in silence
+    checkedDict c(dict);
+    c.allow("type");
+    c.allow("patchType");
+    c.allow("value");
+    c.checkUnknown(" (poiseuilleWall has no coefficients; value is the wall's, zero)");
+    if (dict.found("value"))
+    {
+        // A wall at rest: the value is written for a restart, always zero
+        const vectorField value("value", dict, p.size());
+        const scalar largest = gMax(mag(value)());
+        if (!(largest <= 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "keyword value in " << dict.name() << " gives the wall a velocity"
+                << " (largest magnitude " << largest << " m/s): valid uniform (0 0 0)"
+                << " or no value; poiseuilleWall is a wall at rest (for a moving wall:"
+                << " movingWallVelocity or fixedValue)"
+                << exit(FatalIOError);
+        }
+    }
+}
 
 
 Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField

@@ -54,6 +54,8 @@ Usage
         type            poiseuilleWall;
     }
     \endverbatim
+    It takes no other keyword than value (written for a restart), which
+    must be zero: a wall at rest; anything else stops naming the entry.
 
 SourceFiles
     poiseuilleWallFvPatchVectorField.C
