@@ -220,7 +220,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
         freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge
         # red team 2: vectors, transportProperties, the wall law's dictionary
-        seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue)
+        seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue
+        transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

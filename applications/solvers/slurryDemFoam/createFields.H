@@ -97,16 +97,22 @@ if (!(gMin(nu.primitiveField()) > 0))
         << " must be > 0 (kinematic viscosity, m2/s)" << exit(FatalIOError);
 }
 
+// Every keyword of transportProperties through checkedDict: a typo
+// (drivingPressureGradiant) would otherwise leave a periodic channel
+// without its drive in silence
+slurry::checkDuplicates(laminarTransport.objectPath());
+slurry::checkedDict transportChecked(transportDict);
+transportChecked.allow("transportModel");
+transportChecked.allow("nu");
+transportChecked.allow
+(
+    transportDict.getOrDefault<word>("transportModel", "Newtonian") + "Coeffs"
+);
 const dimensionedScalar rho
 (
-    "rho", dimDensity, transportDict.get<scalar>("rho")
+    "rho", dimDensity,
+    transportChecked.requiredNumber("rho", {0, 1e5, true, false}, "fluid density, kg/m3")
 );
-if (rho.value() <= 0)
-{
-    FatalIOErrorInFunction(transportDict)
-        << "rho = " << rho.value() << " must be > 0 (fluid density, kg/m3)"
-        << exit(FatalIOError);
-}
 
 // Mean driving pressure gradient -grad(p_mean) [Pa/m] for periodic
 // (cyclic) channels; it acts on the fluid as porosity*G and, in the coupled
@@ -115,8 +121,28 @@ const dimensionedVector drivingPressureGradient
 (
     "drivingPressureGradient",
     dimPressure/dimLength,
-    transportDict.getOrDefault<vector>("drivingPressureGradient", Zero)
+    transportChecked.vectorValue
+    (
+        "drivingPressureGradient", Zero, 1e12, "Pa/m, the periodic channel's drive"
+    )
 );
+transportChecked.checkUnknown();
+// 2D: a drive along the empty direction would act on nothing but the grains
+{
+    const Vector<label>& D = mesh.solutionD();
+    for (direction k = 0; k < vector::nComponents; ++k)
+    {
+        if (D[k] < 0 && drivingPressureGradient.value()[k] != 0)
+        {
+            FatalIOErrorInFunction(transportDict)
+                << "keyword drivingPressureGradient = " << drivingPressureGradient.value()
+                << " in " << transportDict.name() << " has a component along "
+                << vector::componentNames[k] << ", the empty direction of this 2D mesh:"
+                << " valid, a gradient in the mesh's plane (" << vector::componentNames[k]
+                << " component 0)" << exit(FatalIOError);
+        }
+    }
+}
 
 // Fluid fraction: read from 0/ when present, else uniform 1
 volScalarField porosity
