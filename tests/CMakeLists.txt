@@ -221,7 +221,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge
         # red team 2: vectors, transportProperties, the wall law's dictionary
         seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue
-        transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge)
+        transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge
+        particleBoundaryModelNumber recycleInletWall)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

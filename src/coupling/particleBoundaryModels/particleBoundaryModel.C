@@ -5,6 +5,7 @@
 
 #include "particleBoundaryModel.H"
 #include "demSettings.H"
+#include "checkedDict.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -100,7 +101,7 @@ Foam::slurry::particleBoundaryModel::New
     }
     else
     {
-        modelType = couplingDict.getOrDefault<word>("particleBoundaryModel", "remove");
+        modelType = checkedDict(couplingDict).choice("particleBoundaryModel", "remove", valid);
         if (couplingDict.found("inletPatch"))
         {
             FatalIOErrorInFunction(couplingDict)
@@ -139,13 +140,31 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
     const dictionary& dict, const word& key, const word& deflt
 ) const
 {
-    const word name(dict.getOrDefault<word>(key, deflt));
-    const label patchi = mesh_.boundaryMesh().findPatchID(name);
+    const word name(checkedDict(dict).anyWord(key, deflt));
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    const label patchi = bm.findPatchID(name);
     if (patchi < 0)
     {
         FatalIOErrorInFunction(dict)
             << key << " " << name << " is not a patch of the mesh; patches: "
-            << mesh_.boundaryMesh().names() << exit(FatalIOError);
+            << bm.names() << exit(FatalIOError);
+    }
+    // Grains enter through an open boundary only: through a wall (no
+    // inflow) a feed never feeds, and a grain recycled there is put in
+    // the wall's middle; empty, symmetry, cyclic and processor patches
+    // are no inlet either
+    const polyPatch& pp = bm[patchi];
+    if (pp.coupled() || pp.type() != polyPatch::typeName)
+    {
+        wordList open;
+        for (const polyPatch& q : bm)
+        {
+            if (!q.coupled() && q.type() == polyPatch::typeName) open.append(q.name());
+        }
+        FatalIOErrorInFunction(dict)
+            << "keyword " << key << " = " << name << " in " << dict.name() << " is a patch of"
+            << " type " << pp.type() << ": grains enter through an open boundary; valid, a"
+            << " patch of type patch: " << open << exit(FatalIOError);
     }
     return patchi;
 }
