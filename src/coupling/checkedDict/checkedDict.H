@@ -226,7 +226,7 @@ class checkedDict
             if (!known_.found(given) && distance(given, key) <= 2)
             {
                 wordList validKeys(known_);
-                validKeys.append(key);
+                if (!validKeys.found(key)) validKeys.append(key);
                 FatalIOErrorInFunction(dict_)
                     << "unknown keyword " << given << " in " << dict_.name()
                     << " (misspelt " << key << "? it is missing); valid keywords: "

@@ -610,16 +610,37 @@ void Foam::slurry::particleBoundaryModels::inletFeed::readState
     const dictionary stats(file.subOrEmptyDict("statistics"));
     nInjected_ = master ? stats.getOrDefault<label>("fed", 0) : 0;
     if (!file.found("feedState")) return;
-    const dictionary& s = file.subDict("feedState");
-    setVolume_ = s.get<scalar>("setVolume");
-    inflowVolume_ = s.get<scalar>("inflowVolume");
-    fedVolume_ = s.get<scalar>("fedVolume");
-    pendingVolume_ = s.get<scalar>("pendingVolume");
-    nextDiameter_ = s.get<scalar>("nextDiameter");
-    blockedSteps_ = s.get<label>("blockedSteps");
+    // Every entry through checkedDict, in the range a run writes: a
+    // nextDiameter 0 aborted the run in the DEM, a pendingVolume 1e300 fed
+    // the inlet full in silence
+    checkedDict s(checkedDict(file).subDict("feedState", "the feed's state at a restart"));
+    const scalar V = grainVolume(diameter_.maxDiameter());
+    setVolume_ = s.requiredNumber("setVolume", {0, GREAT, false, true}, "m3 set so far");
+    inflowVolume_ = s.requiredNumber("inflowVolume", {0, GREAT, false, true}, "m3 of inflow so far");
+    fedVolume_ = s.requiredNumber
+    (
+        "fedVolume", {0, setVolume_ + V, false, false}, "m3 fed so far, at most setVolume and a grain"
+    );
+    pendingVolume_ = s.requiredNumber
+    (
+        "pendingVolume", {-V, setVolume_*(1 + 1e-9) + VSMALL, false, false},
+        "m3 due, from less a grain to setVolume"
+    );
+    nextDiameter_ = s.requiredNumber
+    (
+        "nextDiameter", {diameter_.minDiameter(), diameter_.maxDiameter(), false, false},
+        "m, the next grain's: within feedCoeffs' diameter"
+    );
+    s.requiredNumber("blockedSteps", {0, labelMax/2, false, false}, "steps blocked so far");
+    blockedSteps_ = s.integer("blockedSteps", 0, 0, labelMax/2, "steps blocked so far");
+    if (packed_)
+    {
+        s.allow("framePhase");
+        s.allow("templateGrains");
+    }
     if (packed_ != s.found("framePhase"))
     {
-        FatalIOErrorInFunction(s)
+        FatalIOErrorInFunction(s.dict())
             << "feedState in " << file.name() << " was written with placement "
             << (packed_ ? "random" : "packed") << "; " << coeffs_.name() << " sets placement "
             << (packed_ ? "packed" : "random") << ": a restart continues with the placement"
@@ -627,9 +648,10 @@ void Foam::slurry::particleBoundaryModels::inletFeed::readState
     }
     if (packed_)
     {
-        framePhase_ = s.get<scalar>("framePhase");
-        templateGrains_ = s.get<label>("templateGrains");
+        framePhase_ = s.requiredNumber("framePhase", {0, GREAT, false, true}, "m the template moved");
+        templateGrains_ = s.integer("templateGrains", 0, 0, labelMax/2, "template grains entered");
     }
+    s.checkUnknown();
 }
 
 
