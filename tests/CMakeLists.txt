@@ -222,7 +222,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         # red team 2: vectors, transportProperties, the wall law's dictionary
         seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue
         transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge
-        particleBoundaryModelNumber recycleInletWall)
+        particleBoundaryModelNumber recycleInletWall
+        particleOffSlab particleVelocityAlongEmpty particleSpinInPlane)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

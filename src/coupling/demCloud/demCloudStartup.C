@@ -172,6 +172,26 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
                 << runawaySpeed << " m/s; valid: finite values, speed below " << runawaySpeed << " m/s"
                 << exit(FatalIOError);
         }
+        if (Dim == 2)
+        {
+            // The 2D DEM moves in the slab's mid-plane: a position off the
+            // slab, a velocity along z or a spin about x or y was dropped
+            // in silence
+            const boundBox& bb = mesh_.bounds();
+            const scalar tol = 1e-9*max(bb.mag(), SMALL);
+            const bool inSlab = position[i].z() >= bb.min().z() - tol
+                && position[i].z() <= bb.max().z() + tol;
+            if (!inSlab || velocity[i].z() != 0 || omega[i].x() != 0 || omega[i].y() != 0)
+            {
+                FatalIOErrorInFunction(file)
+                    << "particle id " << id[i] << " has position " << position[i]
+                    << ", velocity " << velocity[i] << ", angularVelocity " << omega[i]
+                    << " in " << path << ": in this 2D mesh (z the empty direction) valid: z of"
+                    << " the position in [" << bb.min().z() << ", " << bb.max().z()
+                    << "] (the slab), velocity z component 0, angularVelocity about z only"
+                    << " (x and y components 0)" << exit(FatalIOError);
+            }
+        }
         if (id[i] < 0 || id[i] >= nextId_)
         {
             FatalIOErrorInFunction(file)
