@@ -180,6 +180,9 @@ slurry_case_test(channelStats_bad_keyword        channelStats/badKeyword -k typo
 slurry_case_test(channelStats_bad_window_keyword channelStats/badKeyword -k window)
 slurry_case_test(channelStats_out_of_range       channelStats/badKeyword -k range)
 slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outside)
+foreach(k integer section switch direction)
+    slurry_case_test(channelStats_bad_${k} channelStats/badKeyword -k ${k})
+endforeach()
 slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
 
 # channelFlowState (tests/cases/flowState/run documents each): on a 0.1 m
