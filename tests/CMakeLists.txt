@@ -183,6 +183,7 @@ slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outs
 foreach(k integer section switch direction)
     slurry_case_test(channelStats_bad_${k} channelStats/badKeyword -k ${k})
 endforeach()
+slurry_case_test(channelStats_short_run_warned channelStats/shortRunWarning)
 slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
 
 # channelFlowState (tests/cases/flowState/run documents each): on a 0.1 m

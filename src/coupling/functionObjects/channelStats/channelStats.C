@@ -329,6 +329,7 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
     nBins_ = cd.integer("nBins", 20, 1, 1000000, "bins along direction for the clog's stretch");
     cd.checkUnknown();
     steadyStart_ = startupTime_;
+    warnUndetectable(dict);
 
     Info<< type() << ' ' << name() << ": window " << window_
         << ", section at " << section_ << " along " << direction_
@@ -339,6 +340,36 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
         << " s" << (stopAtClog_ ? ", stop at clog" : "")
         << (stopAtSteady_ ? ", stop at steady state" : "") << nl << endl;
     return true;
+}
+
+
+void Foam::functionObjects::channelStats::warnUndetectable(const dictionary& dict) const
+{
+    // Legal (a short run of a long case), but the detector would stay
+    // silent: no steady state or no clog can be found before endTime
+    const scalar end = time_.endTime().value();
+    const scalar start = max(startupTime_, time_.startTime().value());
+    const scalar tol = 1e-9*max(mag(end), averagingWindow_);
+    if (start + 2*averagingWindow_ > end + tol)
+    {
+        IOWarningInFunction(dict)
+            << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
+            << startupTime_ << " s + 2 x averagingWindow " << averagingWindow_ << " s is beyond"
+            << " endTime " << end << " s: the steady state needs two whole windows and cannot be"
+            << " found in this run" << (stopAtSteady_ ? " (stopAtSteady will not stop it)" : "")
+            << ". For it: averagingWindow at most " << max(0.5*(end - start), scalar(0))
+            << " s, or a later endTime" << endl;
+    }
+    if (start + referenceTime_ + clogDuration_ > end + tol)
+    {
+        IOWarningInFunction(dict)
+            << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
+            << startupTime_ << " s + referenceTime " << referenceTime_ << " s + clogDuration "
+            << clogDuration_ << " s is beyond endTime " << end << " s: no clog can be found in"
+            << " this run" << (stopAtClog_ ? " (stopAtClog will not stop it)" : "")
+            << ". For it: referenceTime + clogDuration at most " << max(end - start, scalar(0))
+            << " s, or a later endTime" << endl;
+    }
 }
 
 

@@ -45,6 +45,11 @@ Description
     clogFraction times its reference; written to clog.dat; stopAtClog ends
     the run (writing the fields), as stopAtSteady does at the steady state.
 
+    A run whose endTime leaves no room for two windows after startupTime,
+    or for referenceTime and clogDuration after it, is warned of at start
+    (legal: a short run of a long case), naming the keywords and the most
+    that fits.
+
     progress (default false): every write a log line "channelStats <name>
     progress:" with the time, the steady-state test's latest relative window
     difference (the larger of sand and fluid) and the estimated wall time
@@ -166,6 +171,9 @@ class channelStats
     // Private Member Functions
 
         void setGeometry(const dictionary& dict);
+        //- Warn when the run is too short for two windows after
+        //  startupTime, or for the reference and a clog
+        void warnUndetectable(const dictionary& dict) const;
         void writeFileHeader(Ostream& os);
 
         //- Measure the window and the section crossings of this step
