@@ -227,7 +227,8 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue
         transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge
         particleBoundaryModelNumber recycleInletWall
-        particleOffSlab particleVelocityAlongEmpty particleSpinInPlane)
+        particleOffSlab particleVelocityAlongEmpty particleSpinInPlane
+        maxCoZero maxDeltaTZero adjustTimeStepWord)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

@@ -60,6 +60,11 @@ class slurryTime
         }
         c.integer("purgeWrite", 0, 0, labelMax, "complete times kept; 0 keeps all");
         c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
+        // The adjustable step's controls: maxCo or maxDeltaT 0 or negative
+        // gave a step of 0 and a floating point exception in the first step
+        c.onOff("adjustTimeStep", false, "the fluid time step set by maxCo");
+        c.number("maxCo", 1, {0, 100, true, false}, "the largest Courant number (adjustTimeStep)");
+        c.number("maxDeltaT", GREAT, {0, GREAT, true, false}, "the largest fluid time step, s (adjustTimeStep)");
     }
 
     static const word& checkFirst(const word& ctrlDictName, const argList& args)
