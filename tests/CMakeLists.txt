@@ -228,7 +228,7 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge
         particleBoundaryModelNumber recycleInletWall
         particleOffSlab particleVelocityAlongEmpty particleSpinInPlane
-        maxCoZero maxDeltaTZero adjustTimeStepWord)
+        maxCoZero maxDeltaTZero adjustTimeStepWord writePrecisionZero)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

@@ -59,6 +59,8 @@ class slurryTime
             c.number("writeInterval", 1, {0, GREAT, true, false}, "the interval between writes");
         }
         c.integer("purgeWrite", 0, 0, labelMax, "complete times kept; 0 keeps all");
+        // (0 wrote the fields with one digit: a restart read other values)
+        c.integer("writePrecision", 6, 1, 30, "significant digits of the written fields");
         c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
         // The adjustable step's controls: maxCo or maxDeltaT 0 or negative
         // gave a step of 0 and a floating point exception in the first step
