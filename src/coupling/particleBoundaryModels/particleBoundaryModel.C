@@ -6,6 +6,12 @@
 #include "particleBoundaryModel.H"
 #include "demSettings.H"
 #include "checkedDict.H"
+#include "wallPolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -151,20 +157,27 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
     }
     // Grains enter through an open boundary only: through a wall (no
     // inflow) a feed never feeds, and a grain recycled there is put in
-    // the wall's middle; empty, symmetry, cyclic and processor patches
-    // are no inlet either
+    // the wall's middle; an empty, symmetry or wedge patch is no inlet
+    // either. (A cyclic one is legal: no grain leaves a periodic channel,
+    // the recycling never acts.)
+    auto closed = [](const polyPatch& q)
+    {
+        return isA<wallPolyPatch>(q) || isA<emptyPolyPatch>(q) || isA<symmetryPlanePolyPatch>(q)
+            || isA<symmetryPolyPatch>(q) || isA<wedgePolyPatch>(q);
+    };
     const polyPatch& pp = bm[patchi];
-    if (pp.coupled() || pp.type() != polyPatch::typeName)
+    if (closed(pp))
     {
         wordList open;
         for (const polyPatch& q : bm)
         {
-            if (!q.coupled() && q.type() == polyPatch::typeName) open.append(q.name());
+            if (!closed(q) && !isA<processorPolyPatch>(q)) open.append(q.name());
         }
         FatalIOErrorInFunction(dict)
             << "keyword " << key << " = " << name << " in " << dict.name() << " is a patch of"
             << " type " << pp.type() << ": grains enter through an open boundary; valid, a"
-            << " patch of type patch: " << open << exit(FatalIOError);
+            << " patch that is not a wall, empty, symmetry or wedge: " << open
+            << exit(FatalIOError);
     }
     return patchi;
 }
