@@ -183,6 +183,10 @@ slurry_case_test(channelStats_bad_keyword        channelStats/badKeyword -k typo
 slurry_case_test(channelStats_bad_window_keyword channelStats/badKeyword -k window)
 slurry_case_test(channelStats_out_of_range       channelStats/badKeyword -k range)
 slurry_case_test(channelStats_window_outside     channelStats/badKeyword -k outside)
+foreach(k integer section switch direction)
+    slurry_case_test(channelStats_bad_${k} channelStats/badKeyword -k ${k})
+endforeach()
+slurry_case_test(channelStats_short_run_warned channelStats/shortRunWarning)
 slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
 
 # channelFlowState (tests/cases/flowState/run documents each): on a 0.1 m
@@ -222,7 +226,13 @@ foreach(row demKeywordMisspelt couplingKeywordMisspelt densityMissing densityZer
         turbulentCarrier turbulencePropertiesEmpty turbulencePropertiesBrokenHeader
         turbulencePropertiesMisspeltName turbulenceDuplicateKey turbulenceCoeffsMisspelt
         turbulenceKeywordMisspelt turbulenceKeywordMisplaced turbulenceSubDictNotSelected
-        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge)
+        freeFlightOneSubstep freeFlightFrozen flowStateWaterOnly feedVelocityHuge
+        # red team 2: vectors, transportProperties, the wall law's dictionary
+        seedVelocityNotVector seedRegionTwoComponents wallLawKeywordMisspelt wallLawMovingValue
+        transportKeywordMisspelt drivingGradientAlongEmpty transportDuplicateKey rhoNotNumber rhoHuge
+        particleBoundaryModelNumber recycleInletWall
+        particleOffSlab particleVelocityAlongEmpty particleSpinInPlane
+        maxCoZero maxDeltaTZero adjustTimeStepWord writePrecisionZero)
     slurry_case_test(badInput_${row} badInput/run ${row})
 endforeach()
 # A run killed while writing: last complete time readable and restartable

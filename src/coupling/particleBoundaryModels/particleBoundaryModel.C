@@ -5,6 +5,13 @@
 
 #include "particleBoundaryModel.H"
 #include "demSettings.H"
+#include "checkedDict.H"
+#include "wallPolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -100,7 +107,7 @@ Foam::slurry::particleBoundaryModel::New
     }
     else
     {
-        modelType = couplingDict.getOrDefault<word>("particleBoundaryModel", "remove");
+        modelType = checkedDict(couplingDict).choice("particleBoundaryModel", "remove", valid);
         if (couplingDict.found("inletPatch"))
         {
             FatalIOErrorInFunction(couplingDict)
@@ -139,13 +146,38 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
     const dictionary& dict, const word& key, const word& deflt
 ) const
 {
-    const word name(dict.getOrDefault<word>(key, deflt));
-    const label patchi = mesh_.boundaryMesh().findPatchID(name);
+    const word name(checkedDict(dict).anyWord(key, deflt));
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    const label patchi = bm.findPatchID(name);
     if (patchi < 0)
     {
         FatalIOErrorInFunction(dict)
             << key << " " << name << " is not a patch of the mesh; patches: "
-            << mesh_.boundaryMesh().names() << exit(FatalIOError);
+            << bm.names() << exit(FatalIOError);
+    }
+    // Grains enter through an open boundary only: through a wall (no
+    // inflow) a feed never feeds, and a grain recycled there is put in
+    // the wall's middle; an empty, symmetry or wedge patch is no inlet
+    // either. (A cyclic one is legal: no grain leaves a periodic channel,
+    // the recycling never acts.)
+    auto closed = [](const polyPatch& q)
+    {
+        return isA<wallPolyPatch>(q) || isA<emptyPolyPatch>(q) || isA<symmetryPlanePolyPatch>(q)
+            || isA<symmetryPolyPatch>(q) || isA<wedgePolyPatch>(q);
+    };
+    const polyPatch& pp = bm[patchi];
+    if (closed(pp))
+    {
+        wordList open;
+        for (const polyPatch& q : bm)
+        {
+            if (!closed(q) && !isA<processorPolyPatch>(q)) open.append(q.name());
+        }
+        FatalIOErrorInFunction(dict)
+            << "keyword " << key << " = " << name << " in " << dict.name() << " is a patch of"
+            << " type " << pp.type() << ": grains enter through an open boundary; valid, a"
+            << " patch that is not a wall, empty, symmetry or wedge: " << open
+            << exit(FatalIOError);
     }
     return patchi;
 }
