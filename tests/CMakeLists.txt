@@ -146,7 +146,7 @@ slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
 slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
 # The same with the grains moved by the pressure of the step's end
 # (pressureCoupling implicit): a steady state, so the same exponent
-slurry_case_test(hinderedSettling_implicitPressure hinderedSettling/run -t 15 -e "pressureCoupling implicit;")
+slurry_case_test(hinderedSettling_implicitPressure hinderedSettling/run -t 15 -e "pressureCoupling implicit")
 # The coarse-grained exchange (diffusion over 3 grain diameters with
 # smoothExchange, tests/benchmarks/meshConvergence) keeps the tolerances on
 # the meshes of 2, 4, 8 (fixed bed) cells across the 4 mm channel: cells of
@@ -288,8 +288,8 @@ slurry_case_test(parallel_migration_periodic_explicit parallel/run -m migration 
 # (1.5e-10 m after 30 steps against 1.2e-12 explicit; a serial restart of
 # the parallel output 1.4e-9 m; the match scene 2.2e-9 m after 40 steps
 # against 5e-11 explicit): 1e-8 m
-slurry_case_test(parallel_matches_serial_implicitPressure parallel/run -m match -t 1e-8 -f 2e-7 -e "pressureCoupling implicit;")
-slurry_case_test(parallel_migration_periodic_implicitPressure parallel/run -m migration -t 1e-8 -e "pressureCoupling implicit;")
+slurry_case_test(parallel_matches_serial_implicitPressure parallel/run -m match -t 1e-8 -f 2e-7 -e "pressureCoupling implicit")
+slurry_case_test(parallel_migration_periodic_implicitPressure parallel/run -m migration -t 1e-8 -e "pressureCoupling implicit")
 slurry_case_test(parallel_contact_across_boundary parallel/run -m contact -t 1e-12)
 # open inlet and outlet on different processors: counts exact every step,
 # outflow removed, or re-injected at the inlet by the other processor
