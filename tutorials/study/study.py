@@ -916,7 +916,8 @@ def protocol_plan():
 
 
 # The reference's unknowns, one at a time from the tutorials' settings:
-# (label, dictionary overrides, bisection levels). The DEM substep follows
+# (label, dictionary overrides, bisection levels: one for every row, so
+# the limits compare; the stiffer rows cost 4-6 CPU min, 2026-12-17). The DEM substep follows
 # the stiffer contacts (the time-step guard's critical step: 3.85e-7 s at
 # 1e5 N/m, 1.84e-7 s for Hertz at 70 GPa and 1 m/s, against 1.2e-6 s).
 DEM = "constant/demProperties:"
@@ -933,9 +934,9 @@ SENSITIVITY = [
     ("friction 0.7", (DEM + "contact/frictionCoefficient=0.7",), 1),
     ("noSlip walls (no wall law)", ("0.orig/U:boundaryField/walls/type=noSlip",), 1),
     ("normal stiffness 1e5 N/m", (DEM + "contact/normalStiffness=1e5",
-                                  "constant/couplingProperties:nSubsteps=320"), 0),
+                                  "constant/couplingProperties:nSubsteps=320"), 1),
     ("Hertz (E 70 GPa)", (DEM + "contact/normalModel=hertz",
-                          "constant/couplingProperties:nSubsteps=660"), 0),
+                          "constant/couplingProperties:nSubsteps=660"), 1),
 ]
 SENS_W = 2e-3
 SENS_CV_GRID = [0.10, 0.18, 0.28, 0.39, 0.49]
