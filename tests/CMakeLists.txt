@@ -278,6 +278,11 @@ slurry_case_test(parallel_porosity_diffusion    parallel/run -m porosity -p diff
 # and porosity match serial; the grains' filtered fluid velocity too (the
 # frozen grains' drag, from it, is what particleDragCoeff holds)
 slurry_case_test(parallel_porosity_diffusion_exchange parallel/run -m porosity -p diffusion -c "smoothExchange true" -f 1e-12)
+# a 3D slot periodic in depth and along (processorCyclic) on 2 ranks, grains
+# at the corners of processor faces with cyclic, internal and wall faces:
+# split exactly (the corner parts across a processor face to the other
+# side; they once were written out of bounds), the volume conserved, as serial
+slurry_case_test(parallel_porosity_corners3d    parallel/run -m corners3d -p divided -f 1e-12)
 slurry_case_test(parallel_migration_periodic    parallel/run -m migration -t 1e-9)
 # the same with dragCoupling explicit: the drag a grain held, its slip and
 # reversal count travel with it (the new owner gives the fluid that drag)

@@ -349,14 +349,25 @@ bool Foam::slurry::sphereCellSplit::split
         {
             return false;
         }
-        label cell = diagonal[i][j];
-        if (cut[k].dest >= 0)
+        // The corner cell: across the third face from the diagonal cell of
+        // the other two. A diagonal cell across a processor face (< -1) has
+        // no faces here: from it only a wall beyond the third face (the
+        // part stays in it) is known, so take the first pair whose
+        // diagonal cell is local or has a wall as the third face
+        const FixedList<label, 3> ijk({i, j, k});
+        label cell = -1;
+        for (label third = 2; third >= 0 && cell == -1; --third)
         {
+            const label p = ijk[third == 0 ? 1 : 0], q = ijk[third == 2 ? 1 : 2];
+            const label m = ijk[third], d = diagonal[p][q];
+            if (cut[m].dest == -1) { cell = d; continue; }
+            if (d < 0) continue;
             bool found = false;
-            const label t = acrossCoplanar(cell, cut[k].face, c, found);
+            const label t = acrossCoplanar(d, cut[m].face, c, found, remote != nullptr);
             if (!found) return false;
-            if (t >= 0) cell = t;
+            cell = t != -1 ? t : d;
         }
+        if (cell == -1) return false;
         corners[nCorners++] =
             corner{i, j, k, cornerVolume(r, cut[i].d, cut[j].d, cut[k].d), cell};
     }
@@ -384,13 +395,14 @@ bool Foam::slurry::sphereCellSplit::split
     {
         const corner& t = corners[q];
         inside -= t.volume;
-        volume[dest[t.i]] += t.volume;
-        volume[dest[t.j]] += t.volume;
-        volume[dest[t.k]] += t.volume;
-        volume[diagonal[t.i][t.j]] -= t.volume;
-        volume[diagonal[t.i][t.k]] -= t.volume;
-        volume[diagonal[t.j][t.k]] -= t.volume;
-        volume[t.cell] += t.volume;
+        // (any of these may be across a processor face: add, not volume[])
+        add(dest[t.i], t.volume);
+        add(dest[t.j], t.volume);
+        add(dest[t.k], t.volume);
+        add(diagonal[t.i][t.j], -t.volume);
+        add(diagonal[t.i][t.k], -t.volume);
+        add(diagonal[t.j][t.k], -t.volume);
+        add(t.cell, t.volume);
     }
     volume[c] += inside;
     return true;
