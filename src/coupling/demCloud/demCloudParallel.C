@@ -498,13 +498,57 @@ public:
     {
         const timer t(stats.seconds);
         ++stats.substeps;
+        exchangeStates(system, ghosts, nullptr);
+    }
+
+    //- The rebuild decision and the ghosts' states in one round of
+    //  messages: each processor's flag travels ahead of its ghost states,
+    //  to every other processor (an empty message where it sends no
+    //  ghosts), so every processor ORs the same flags. One round of
+    //  nProcs - 1 messages per processor instead of a reduction and then
+    //  the ghost messages; beyond maxFlagRanks processors the reduction's
+    //  log2(nProcs) steps are cheaper and the two calls are made.
+    bool anyElseUpdateGhosts
+    (
+        bool local,
+        const dem::System<Dim>& system,
+        std::vector<dem::GhostState<Dim>>& ghosts
+    )
+    {
+        if (nProcs_ > maxFlagRanks)
+        {
+            return dem::DomainExchange<Dim>::anyElseUpdateGhosts(local, system, ghosts);
+        }
+        const timer t(stats.seconds);
+        ++stats.substeps;
+        ++stats.reductions;
+        bool rebuild = local;
+        exchangeStates(system, ghosts, &rebuild);
+        return rebuild;
+    }
+
+    //- Processors up to which the rebuild flag travels with the ghosts
+    static constexpr label maxFlagRanks = 16;
+
+    //- The ghost states of this substep; with flag, each message starts
+    //  with the sender's flag, every processor sends to every other, and
+    //  *flag becomes the OR of all (the states are read only if it is
+    //  false)
+    void exchangeStates
+    (
+        const dem::System<Dim>& system,
+        std::vector<dem::GhostState<Dim>>& ghosts,
+        bool* flag
+    )
+    {
         const label tag = UPstream::msgType();
         const label start = UPstream::nRequests();
+        const label head = flag ? 1 : 0;
         List<scalarList> recvBuf(nProcs_), sendBuf(nProcs_);
         for (label p = 0; p < nProcs_; ++p)
         {
-            if (!recvGhosts_[p]) continue;
-            recvBuf[p].setSize(recvGhosts_[p]*stateSize);
+            if (p == me_ || (!flag && !recvGhosts_[p])) continue;
+            recvBuf[p].setSize(head + recvGhosts_[p]*stateSize);
             UIPstream::read
             (
                 Pstream::commsTypes::nonBlocking, p,
@@ -513,10 +557,11 @@ public:
         }
         for (label p = 0; p < nProcs_; ++p)
         {
-            if (sendGhosts_[p].empty()) continue;
+            if (p == me_ || (!flag && sendGhosts_[p].empty())) continue;
             scalarList& b = sendBuf[p];
-            b.setSize(sendGhosts_[p].size()*stateSize);
+            b.setSize(head + sendGhosts_[p].size()*stateSize);
             double* out = b.data();
+            if (flag) *out++ = *flag ? 1 : 0;
             for (const label i : sendGhosts_[p])
             {
                 for (int k = 0; k < Dim; ++k) *out++ = system.positions()[i][k];
@@ -532,10 +577,19 @@ public:
             ++stats.ghostMessages;
         }
         UPstream::waitRequests(start);
+        if (flag)
+        {
+            for (label p = 0; p < nProcs_; ++p)
+            {
+                if (p != me_ && recvBuf[p][0] != 0) *flag = true;
+            }
+            if (*flag) return;
+        }
         std::size_t g = 0;
         for (label p = 0; p < nProcs_; ++p)
         {
-            const double* in = recvBuf[p].cdata();
+            if (p == me_ || !recvGhosts_[p]) continue;
+            const double* in = recvBuf[p].cdata() + head;
             for (label k = 0; k < recvGhosts_[p]; ++k, ++g)
             {
                 for (int d = 0; d < Dim; ++d) ghosts[g].position[d] = *in++;

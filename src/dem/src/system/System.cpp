@@ -489,14 +489,25 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
     for (int s = 0; s < nSubsteps; ++s) {
         // The rebuild re-sorts the body forces set by kickDrift with the rest.
         bool rebuildNow = moved2 > rebuildDistance2;
-        if (exchange_) rebuildNow = exchange_->any(rebuildNow);
+        // Distributed: the decision and the ghosts' states in one round of
+        // messages, unless frozen particles may be released first (their
+        // exact state must reach the ghosts)
+        bool ghostsFresh = false;
+        if (exchange_ && flight_.engaged)
+            rebuildNow = exchange_->any(rebuildNow);
+        else if (exchange_) {
+            ghostStates_.resize(ghosts_);
+            rebuildNow = exchange_->anyElseUpdateGhosts(rebuildNow, *this, ghostStates_);
+            if (!rebuildNow) applyGhostStates();
+            ghostsFresh = !rebuildNow;
+        }
         // Positions are at (s + 1) dt, velocities at (s + 1/2) dt
         if (flight_.engaged && (rebuildNow || flight_.budgetExceeded))
             releaseFrozen((s + 1) * dt, (s + 0.5) * dt, s + 1);
         if (exchange_) {
             if (rebuildNow)
                 redistribute();
-            else
+            else if (!ghostsFresh)
                 refreshGhosts();
         } else if (rebuildNow)
             rebuild();
@@ -574,8 +585,15 @@ void System<Dim>::appendGhost(const GhostParticle<Dim>& g)
 template <int Dim>
 void System<Dim>::refreshGhosts()
 {
-    std::vector<GhostState<Dim>> states(ghosts_);
-    exchange_->updateGhosts(*this, states);
+    ghostStates_.resize(ghosts_);
+    exchange_->updateGhosts(*this, ghostStates_);
+    applyGhostStates();
+}
+
+template <int Dim>
+void System<Dim>::applyGhostStates()
+{
+    const std::vector<GhostState<Dim>>& states = ghostStates_;
     if (states.size() != ghosts_)
         throw std::logic_error("DomainExchange::updateGhosts gave " +
                                std::to_string(states.size()) + " ghost states for " +

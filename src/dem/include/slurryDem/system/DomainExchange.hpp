@@ -18,12 +18,13 @@
 // that changes the call sequence (rebuild or not, stop on an unstable
 // step) is reduced over processes first.
 //
-// Per advance: any(!listValid) and any(!forcesValid); at every
-// neighbour-list rebuild (some particle anywhere moved more than half the
-// skin): migrate() then makeGhosts(); at every other substep:
-// updateGhosts(). Between rebuilds a particle may leave its sub-domain by
-// at most half the skin; ghosts are chosen with the skin included, so the
-// pair lists are those of the undivided system.
+// Per advance: any(!listValid) and any(!forcesValid); at every substep
+// anyElseUpdateGhosts(moved more than half the skin) (any() and
+// updateGhosts() while exact free flight holds particles frozen); at
+// every neighbour-list rebuild (some particle anywhere moved more than
+// half the skin): migrate() then makeGhosts(). Between rebuilds a particle may leave its sub-domain
+// by at most half the skin; ghosts are chosen with the skin included, so the pair lists are those
+// of the undivided system.
 
 #pragma once
 
@@ -105,6 +106,19 @@ public:
     // Every substep without a rebuild: the current states of the ghosts,
     // in the order makeGhosts gave them (ghosts.size() is ghostCount()).
     virtual void updateGhosts(const System<Dim>& system, std::vector<GhostState<Dim>>& ghosts) = 0;
+
+    // Every substep: any(local), the rebuild decision, and when it is
+    // false the ghosts' current states as updateGhosts gives them. An
+    // exchange may send both in one round of messages (one
+    // synchronisation per substep instead of two); ghosts is filled only
+    // when the result is false. The default makes the two calls.
+    virtual bool anyElseUpdateGhosts(bool local, const System<Dim>& system,
+                                     std::vector<GhostState<Dim>>& ghosts)
+    {
+        if (any(local)) return true;
+        updateGhosts(system, ghosts);
+        return false;
+    }
 };
 
 } // namespace slurry::dem

@@ -198,6 +198,8 @@ private:
     std::size_t builds_ = 0;
     // Ghosts at the end of the particle arrays; the exchange, if any
     std::size_t ghosts_ = 0;
+    // The ghosts' states of the current substep (kept: no allocation per substep)
+    std::vector<GhostState<Dim>> ghostStates_;
     DomainExchange<Dim>* exchange_ = nullptr;
     // Contact history to apply at the next (distributed) rebuild
     std::vector<ContactHistoryRecord> pendingHistory_;
@@ -270,6 +272,7 @@ private:
     void appendGhost(const GhostParticle<Dim>& ghost);
     // Ghost states from the exchange (substeps without a rebuild)
     void refreshGhosts();
+    void applyGhostStates();
     // Sets the history of the listed contacts present in the current
     // (valid) list; particles by id, owned or ghost.
     void applyHistory(const std::vector<ContactHistoryRecord>& records);
