@@ -89,6 +89,9 @@ slurry_case_test(feed_no_insertion_overlap    feed/run -m overlap)
 slurry_case_test(feed_parallel_counts         feed/run -m parallel)
 slurry_case_test(feed_bad_settings            feed/run -m badInput)
 slurry_case_test(feed_restart_exact          feed/run -m restart)
+# the feed's momentum: added drives the water past clear water's speed on
+# this segment, fromFluid (taken from the water) does not
+slurry_case_test(feed_momentum_from_fluid    feed/run -m momentum)
 # placement packed (the relaxed template advected through the inlet): cv
 # 0.40 fed within 3 % with the downstream free, no insertion overlap;
 # blocked in under a third of random's steps at cv 0.30; the same counts

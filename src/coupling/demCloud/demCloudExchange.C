@@ -179,6 +179,19 @@ void Foam::slurry::demCloudImpl<Dim>::mapSource()
             KSum[cells[i]] += KOfId_[ids[i]];
         }
     }
+    // Grains placed in this step with their momentum taken from the
+    // water: the fluid's impulse over the step, with the drag
+    {
+        const scalar dtFluid = mesh_.time().deltaTValue();
+        forAll(placedImpulse_, celli)
+        {
+            if (placedImpulse_[celli] == vector::zero) continue;
+            const vector F(placedImpulse_[celli]/dtFluid);
+            dragSum[celli] += F;
+            totalDrag += F;
+        }
+        placedImpulse_ = Zero;
+    }
     KSum /= V;
     vectorField dragDensity(dragSum/V);
     if (porosity_->smoothsExchange())

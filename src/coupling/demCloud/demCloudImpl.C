@@ -571,6 +571,13 @@ void Foam::slurry::demCloudImpl<Dim>::addParticle
 
 
 template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::takeFromFluid(label celli, const vector& impulse)
+{
+    placedImpulse_[celli] += impulse;
+}
+
+
+template<int Dim>
 Foam::label Foam::slurry::demCloudImpl<Dim>::newId()
 {
     const label id = nextId_++;
@@ -639,6 +646,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     particleVolume_(0),
     clippedVolume_(0),
     momentumImbalance_(0),
+    placedImpulse_(fields.U.mesh().nCells(), Zero),
     couplingNumber_(0),
     couplingNumberCell_(-1),
     couplingWarned_(false),

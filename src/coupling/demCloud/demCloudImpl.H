@@ -123,6 +123,10 @@ class demCloudImpl
     scalar clippedVolume_;
     //- Relative momentum imbalance of the last exchange
     scalar momentumImbalance_;
+    //- Impulse the fluid of each cell gave particles placed in this step
+    //  (particle boundary models, takeFromFluid) [N s]: mapped with the
+    //  drag, then cleared
+    vectorField placedImpulse_;
     //- Largest deltaT K/(rho eps) of a cell: the fluid step against the
     //  fluid's drag relaxation time (staggered-coupling error), and
     //  whether its warning was given
@@ -257,6 +261,7 @@ class demCloudImpl
         label newId();
         bool parallel() const { return bool(exchange_); }
         scalar particleDensity() const { return density_; }
+        void takeFromFluid(label celli, const vector& impulse);
 
 public:
 

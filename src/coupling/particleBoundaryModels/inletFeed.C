@@ -69,6 +69,7 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     insertionLength_(0),
     maxAttempts_(100),
     packed_(false),
+    momentumFromFluid_(false),
     templateLength_(0),
     inward_(Zero),
     across1_(Zero),
@@ -89,8 +90,10 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
 {
     checkKeywords(coeffs, {"inletPatch", "concentration", "startTime", "ramp", "rampCoeffs",
         "velocity", "diameter", "seed", "insertionLength", "maxAttempts", "placement",
-        "templateLength"});
+        "templateLength", "momentum"});
     packed_ = readChoice(coeffs, "placement", "random", {"random", "packed"}) == "packed";
+    momentumFromFluid_ =
+        readChoice(coeffs, "momentum", "added", {"added", "fromFluid"}) == "fromFluid";
     // The keywords of the other placement would be ignored: refused
     for (const word& key : packed_ ? wordList{"insertionLength", "maxAttempts"} : wordList{"templateLength"})
     {
@@ -177,6 +180,7 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     Info<< ", velocity " << (givenVelocity_ ? "given" : "of the fluid") << ", diameter "
         << diameter_.description().c_str();
     if (!packed_) Info<< ", insertion zone " << insertionLength_ << " m deep";
+    Info<< ", momentum " << (momentumFromFluid_ ? "from the fluid" : "added");
     Info<< ", seed " << seed_ << nl;
 }
 
@@ -401,7 +405,12 @@ void Foam::slurry::particleBoundaryModels::inletFeed::add
     if (placedBy == Pstream::myProcNo())
     {
         const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
-        cloud.addParticle(id, x, givenVelocity_ ? velocity_ : U[celli], 0.5*d);
+        const vector v(givenVelocity_ ? velocity_ : U[celli]);
+        cloud.addParticle(id, x, v, 0.5*d);
+        if (momentumFromFluid_)
+        {
+            cloud.takeFromFluid(celli, cloud.particleDensity()*grainVolume(d)*v);
+        }
         ++nInjected_;
     }
     ++lastFed_;

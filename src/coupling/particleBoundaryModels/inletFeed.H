@@ -27,6 +27,7 @@ Description
                                         // fixed | uniform | normal
             seed            1;          // random positions and sizes, an
                                         // integer >= 0
+            momentum        added;      // added (default) | fromFluid
             placement       random;     // random (default) | packed
             // placement random only:
             insertionLength 1.2e-3;     // [m] depth of the zone behind the
@@ -65,6 +66,18 @@ Description
     finds no place waits for the next step (the volume stays due; the log
     counts the blocked steps): the feed is never faster than the set one.
     It moves with the given velocity or the fluid velocity of its cell.
+    momentum added: its momentum comes from outside the mesh, as if the
+    grains were accelerated upstream; the feed then pushes the mixture by
+    rho_s Q_s (u_in - u_s) (Q_s the sand's volume flux, u_in the insertion
+    velocity, u_s the sand's speed downstream), M = rho_s cv u0^2/dp
+    against the pressure difference: small in the 2 mm channel (0.2 at cv
+    0.18, 1000 Pa), above 1 in the 4 mm one, where the water ran away
+    (tutorials/study/README.md). momentum fromFluid: the water of the
+    grain's cell gives it its momentum in the step it is placed (an
+    impulse mapped with the drag, in the momentum balance of the log), so
+    the feed adds no momentum to the mixture and the pressure difference
+    alone drives the flow, as when sand is fed at rest and the water
+    carries it off.
 
     Limit: random placement jams (near cv 0.33 in the 2 mm channel, see
     seedParticlesDict), and the insertion zone holds cv u_f/u_s, the grains
@@ -186,6 +199,9 @@ class inletFeed
     label maxAttempts_;
     //- placement packed (else random)
     bool packed_;
+    //- momentum fromFluid: a placed grain's momentum is taken from the
+    //  water of its cell (the feed adds none to the mixture)
+    bool momentumFromFluid_;
     scalar templateLength_;
 
     // placement packed: the template and the inlet's frame

@@ -79,6 +79,11 @@ public:
         virtual bool parallel() const = 0;
         //- Particle density [kg/m3]
         virtual scalar particleDensity() const = 0;
+        //- The fluid of cell celli (of this processor) gives this impulse
+        //  [N s] to the particles in the current fluid step: mapped with
+        //  the step's drag, so the mixture's momentum is kept (a grain
+        //  placed with its momentum taken from the water)
+        virtual void takeFromFluid(label celli, const vector& impulse) = 0;
     };
 
     //- A particle that left through an open patch
