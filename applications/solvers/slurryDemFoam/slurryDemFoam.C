@@ -74,6 +74,8 @@ int main(int argc, char *argv[])
     #include "createReynolds.H"
 
     Info<< "\nStarting time loop\n" << endl;
+    // The time index of the last particles write
+    label particlesWritten = -1;
 
     while (runTime.run())
     {
@@ -129,11 +131,22 @@ int main(int argc, char *argv[])
         if (particles && runTime.writeTime())
         {
             particles->write();
+            particlesWritten = runTime.timeIndex();
         }
         // Only now, the new time complete: purgeWrite's removal
         runTime.purgeComplete();
 
         runTime.printExecutionTime(Info);
+    }
+
+    // A function object that ends the run with a write (channelStats'
+    // stopAtSteady and stopAtClog: Time::writeAndEnd, inside runTime.run())
+    // writes the fluid fields after the last step: the particles join them,
+    // or that time would look incomplete to a restart
+    if (particles && runTime.writeTime() && particlesWritten != runTime.timeIndex())
+    {
+        particles->write();
+        runTime.purgeComplete();
     }
 
     Info<< "End\n" << endl;
