@@ -278,12 +278,15 @@ def report(rows, seg_rows, out, work):
     w("## Where the fed channel fails: the feed's momentum")
     w("")
     w("The feed enters its grains at the fluid's velocity of their cell, at a rate proportional to the "
-      "inflow (the defaults of `feedCoeffs`). The grains then bring the momentum flux rho_s cv u^2 A into the "
-      "channel, which the pressure force dp A does not pay for, and a faster flow feeds more of it. Where "
-      "M = rho_s cv u0^2 / dp (u0 clear water's velocity at that dp) is of order one or more, the feed can "
-      f"drive the channel: a case whose water ends faster than {FED_RUNAWAY:g} times clear water at the same "
-      "dp is marked *runaway* and tells nothing about the slurry. `feedCoeffs { velocity (u 0 0); }` sets the "
-      "grains' entry velocity and a feed rate cv u A independent of the flow.")
+      "inflow (the defaults of `feedCoeffs`). With `momentum added` (the feed's default) the grains bring the "
+      "momentum flux rho_s cv u^2 A into the channel, which the pressure force dp A does not pay for, and a "
+      "faster flow feeds more of it. Where M = rho_s cv u0^2 / dp (u0 clear water's velocity at that dp) is of "
+      "order one or more, the feed can drive the channel: a case whose water ends faster than "
+      f"{FED_RUNAWAY:g} times clear water at the same dp is marked *runaway* and tells nothing about the "
+      "slurry. The protocol's cases set `momentum fromFluid` (the grains' momentum taken from the water of "
+      "their cell as they are placed: the feed adds none to the mixture, and dp alone drives it); the cases "
+      "without that setting (run before it) had `momentum added`. `feedCoeffs { velocity (u 0 0); }` "
+      "sets the grains' entry velocity and a feed rate cv u A independent of the flow.")
     w("")
     w("| case | M = rho_s cv u0^2 / dp | clear water m/s | fluid m/s at the end | outcome |")
     w("| --- | --- | --- | --- | --- |")

@@ -889,13 +889,17 @@ class LimitSearch:
 FED_CV_GRID = {2e-3: [0.06, 0.10, 0.14, 0.18, 0.28, 0.39], 4e-3: [0.10, 0.18, 0.28, 0.39]}
 FED_DP_CV = 0.10          # the fed channels' pressure sweep at this cv
 FED_DP_WIDTHS = [2e-3]    # ... in these widths (4 mm at 5000 Pa: clear water at 13 m/s)
-# The widths of the protocol. 4 mm is left out: its fed channel runs away
-# at cv 0.18 (the water from 2.7 to 19 m/s in 0.2 s, faster still at half
-# the fluid step): the feed enters its grains at the fluid's velocity at a
-# rate proportional to the inflow, and their momentum flux rho_s cv u^2 is
-# 3.4 times the pressure force dp there (0.1 in the 2 mm channel), so a
-# faster flow feeds more momentum (protocol/REPORT.md)
-FED_WIDTHS = [2e-3]
+# The fed grains' momentum is taken from the water of their cell
+# (feedCoeffs momentum fromFluid), so that the pressure difference alone
+# drives the channel. With the feed's default (momentum added: the grains
+# bring their momentum from outside) the 4 mm channel ran away at cv 0.18
+# (the water from 2.7 to 4.6 m/s in 0.1 s, to 19 m/s before): the grains
+# enter at the water's speed and slow to the sand's, and their momentum
+# flux rho_s cv u0^2 is 3.4 times dp there (0.1 in the 2 mm channel); with
+# fromFluid the same case slows smoothly (water 1.03, sand 0.73 m/s at
+# 1.45 s). The committed protocol/ runs (2 mm only) predate this setting.
+FED_SETS = ("constant/couplingProperties:feedCoeffs/momentum+=fromFluid",)
+FED_WIDTHS = [2e-3, 4e-3]
 
 
 def protocol_plan():
@@ -906,12 +910,12 @@ def protocol_plan():
     FED_DP_CV"""
     specs, searches = [], []
     for W in FED_WIDTHS:
-        search = LimitSearch(W, FED_CV_GRID[W], 1, kind="fed", group="fedlimit")
+        search = LimitSearch(W, FED_CV_GRID[W], 1, kind="fed", group="fedlimit", sets=FED_SETS)
         searches.append(search)
         specs += [search.spec(cv, 1) for cv in FED_CV_GRID[W]]   # the search starts from these
         for dp in DP_GRID:
             if dp != DP_LIMIT and W in FED_DP_WIDTHS:
-                specs.append(make_spec("fed", W, dp, FED_DP_CV, 1, True, "fedgrid"))
+                specs.append(make_spec("fed", W, dp, FED_DP_CV, 1, True, "fedgrid", None, FED_SETS))
     return specs, searches
 
 
