@@ -896,8 +896,9 @@ FED_DP_WIDTHS = [2e-3]    # ... in these widths (4 mm at 5000 Pa: clear water at
 # (the water from 2.7 to 4.6 m/s in 0.1 s, to 19 m/s before): the grains
 # enter at the water's speed and slow to the sand's, and their momentum
 # flux rho_s cv u0^2 is 3.4 times dp there (0.1 in the 2 mm channel); with
-# fromFluid the same case slows smoothly (water 1.03, sand 0.73 m/s at
-# 1.45 s). The committed protocol/ runs (2 mm only) predate this setting.
+# fromFluid the same case flows, steady from 2.2 s (water 0.962, sand 0.677
+# m/s, cv 0.225 held). The committed protocol/ runs (2 mm only) predate
+# this setting.
 FED_SETS = ("constant/couplingProperties:feedCoeffs/momentum+=fromFluid",)
 FED_WIDTHS = [2e-3, 4e-3]
 
