@@ -34,6 +34,7 @@ Description
 #include "checkTurbulenceProperties.H"
 #include "slurryTime.H"
 #include "caseLock.H"
+#include "postProcessingGuard.H"
 
 #include <malloc.h>
 
@@ -72,6 +73,10 @@ int main(int argc, char *argv[])
     #include "createFvOptions.H"
     #include "initContinuityErrs.H"
     #include "createReynolds.H"
+
+    // The function objects are built in the first runTime.run(): a stop
+    // from then on leaves no header-only postProcessing file
+    const slurry::postProcessingGuard postProcessing(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -136,6 +141,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    postProcessing.finished();
     Info<< "End\n" << endl;
 
     return 0;
