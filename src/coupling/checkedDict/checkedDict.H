@@ -43,6 +43,7 @@ Description
 #include "OSspecific.H"
 #include "OStringStream.H"
 #include "vector.H"
+#include "stringOps.H"
 
 #include <cmath>
 #include <limits>
@@ -52,27 +53,21 @@ namespace Foam
 namespace slurry
 {
 
-//- Refuse a keyword given twice in one dictionary level of a file
-//  (OpenFOAM's parser lets the last one win in silence, and resets any
-//  global input mode at every top-level dictionary): a scan of the file's
-//  tokens, scope by scope. A missing or unreadable file is left to the
-//  reader.
-inline void checkDuplicates(const fileName& file)
+//- The scan of checkDuplicates: one file's tokens, scope by scope, into
+//  the scopes of the file that includes it (#include, #includeIfPresent:
+//  the included entries join the scope of the directive)
+inline void scanDuplicates
+(
+    const fileName& file, DynamicList<wordHashSet>& scopes, word& duplicate,
+    label& line, fileName& where, const label nesting
+)
 {
-    if (!isFile(file)) return;
-    word duplicate;
-    label line = 0;
-    const bool threw = FatalIOError.throwExceptions();
-    const bool threwF = FatalError.throwExceptions();
-    try
-    {
+    if (!isFile(file) || nesting > 10) return;
     IFstream is(file);
-    DynamicList<wordHashSet> scopes(1);
-    scopes.append(wordHashSet());
     bool expectKey = true, firstValue = false;
     label depth = 0;
     token t;
-    while (is.good())
+    while (is.good() && duplicate.empty())
     {
         is.read(t);
         if (!t.good()) break;
@@ -89,12 +84,19 @@ inline void checkDuplicates(const fileName& file)
                 if (key.size() && key[0] == '#')
                 {
                     is.read(t);  // a directive and its argument
+                    if ((key == "#include" || key == "#includeIfPresent") && t.isString())
+                    {
+                        fileName inc(stringOps::expand(t.stringToken(), true));
+                        if (!inc.isAbsolute()) inc = file.path()/inc;
+                        scanDuplicates(inc, scopes, duplicate, line, where, nesting + 1);
+                    }
                     continue;
                 }
                 if (!scopes.last().insert(key))
                 {
                     duplicate = key;
                     line = is.lineNumber();
+                    where = file;
                     break;
                 }
                 expectKey = false;
@@ -118,6 +120,27 @@ inline void checkDuplicates(const fileName& file)
         }
         firstValue = false;
     }
+}
+
+
+//- Refuse a keyword given twice in one dictionary level of a file
+//  (OpenFOAM's parser lets the last one win in silence, and resets any
+//  global input mode at every top-level dictionary): a scan of the file's
+//  tokens, scope by scope, the files it includes with them. A missing or
+//  unreadable file is left to the reader.
+inline void checkDuplicates(const fileName& file)
+{
+    if (!isFile(file)) return;
+    word duplicate;
+    label line = 0;
+    fileName where(file);
+    const bool threw = FatalIOError.throwExceptions();
+    const bool threwF = FatalError.throwExceptions();
+    try
+    {
+        DynamicList<wordHashSet> scopes(1);
+        scopes.append(wordHashSet());
+        scanDuplicates(file, scopes, duplicate, line, where, 0);
     }
     catch (const Foam::error&)
     {
@@ -127,10 +150,12 @@ inline void checkDuplicates(const fileName& file)
     FatalError.throwExceptions(threwF);
     if (duplicate.size())
     {
+        const std::string in(where != file ? " of " + where : std::string());
         FatalErrorInFunction
             << "duplicate entry: " << duplicate << " is given twice in " << file
-            << " (the second near line " << line << "): OpenFOAM would use the last"
-            << " one in silence; keep one" << exit(FatalError);
+            << (where != file ? " (with the files it includes)" : "")
+            << " (the second near line " << line << in.c_str() << "): OpenFOAM would use"
+            << " the last one in silence; keep one" << exit(FatalError);
     }
 }
 
