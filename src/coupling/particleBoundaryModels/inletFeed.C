@@ -103,6 +103,7 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
         }
     }
     inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
+    checkInflow(coeffs, "inletPatch", inletPatch_);
     concentration_ = readRequiredScalar(coeffs, "concentration", 0, 0.6, true, false,
         "volumetric concentration of the incoming slurry; 2D: sphere volume over slab volume");
     startTime_ = readScalar(coeffs, "startTime", 0, 0, GREAT, false, false, "s, the feed starts then");

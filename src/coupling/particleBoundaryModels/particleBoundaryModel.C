@@ -12,6 +12,9 @@
 #include "symmetryPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "processorPolyPatch.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "IOdictionary.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -33,6 +36,14 @@ Foam::string choices(const Foam::wordList& words)
     Foam::string s("(");
     forAll(words, i) s += (i ? " " : "") + words[i];
     return s + ")";
+}
+
+// No grain enters through a wall, an empty, symmetry or wedge patch
+bool closed(const Foam::polyPatch& q)
+{
+    using namespace Foam;
+    return isA<wallPolyPatch>(q) || isA<emptyPolyPatch>(q) || isA<symmetryPlanePolyPatch>(q)
+        || isA<symmetryPolyPatch>(q) || isA<wedgePolyPatch>(q);
 }
 }
 
@@ -160,11 +171,6 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
     // the wall's middle; an empty, symmetry or wedge patch is no inlet
     // either. (A cyclic one is legal: no grain leaves a periodic channel,
     // the recycling never acts.)
-    auto closed = [](const polyPatch& q)
-    {
-        return isA<wallPolyPatch>(q) || isA<emptyPolyPatch>(q) || isA<symmetryPlanePolyPatch>(q)
-            || isA<symmetryPolyPatch>(q) || isA<wedgePolyPatch>(q);
-    };
     const polyPatch& pp = bm[patchi];
     if (closed(pp))
     {
@@ -180,6 +186,72 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
             << exit(FatalIOError);
     }
     return patchi;
+}
+
+
+Foam::wordList Foam::slurry::particleBoundaryModel::checkInflow
+(
+    const dictionary& dict, const word& key, const label patchi
+) const
+{
+    // The other open patches (not closed, not coupled: a cyclic inlet is
+    // legal, no grain leaves a periodic channel)
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    wordList others;
+    if (bm[patchi].coupled()) return others;
+    DynamicList<label> open;
+    for (const polyPatch& q : bm)
+    {
+        if (q.index() != patchi && !closed(q) && !q.coupled()) open.append(q.index());
+    }
+    for (const label i : open) others.append(bm[i].name());
+    if (!mesh_.foundObject<volScalarField>("p") || !mesh_.foundObject<volVectorField>("U"))
+    {
+        return others;
+    }
+    // The fluid at the start: the total pressure of a patch (its mean p
+    // less the drive's part, G/rho . x, p being kinematic) and its flux
+    const volScalarField& p = mesh_.lookupObject<volScalarField>("p");
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    vector drive(Zero);
+    if (mesh_.foundObject<IOdictionary>("transportProperties"))
+    {
+        const dictionary& tp = mesh_.lookupObject<IOdictionary>("transportProperties");
+        const scalar rho = tp.getOrDefault<scalar>("rho", 1);
+        if (rho > 0) drive = tp.getOrDefault<vector>("drivingPressureGradient", Zero)/rho;
+    }
+    auto total = [&](label i)
+    {
+        const scalarField& magSf = mesh_.magSf().boundaryField()[i];
+        const scalar area = gSum(magSf);
+        if (!(area > 0)) return scalar(0);
+        const vectorField& Cf = mesh_.Cf().boundaryField()[i];
+        return gSum((p.boundaryField()[i] - (drive & Cf))*magSf)/area;
+    };
+    auto flux = [&](label i)
+    {
+        return gSum(U.boundaryField()[i] & mesh_.Sf().boundaryField()[i]);
+    };
+    const scalar pIn = total(patchi), qIn = flux(patchi);
+    for (const label j : open)
+    {
+        const scalar pJ = total(j), qJ = flux(j);
+        const bool higher = pJ - pIn > 1e-9*(mag(pJ) + mag(pIn)) + VSMALL;
+        if (higher || (qJ < 0 && !(qIn < 0)))
+        {
+            FatalIOErrorInFunction(dict)
+                << "keyword " << key << " = " << bm[patchi].name() << " in " << dict.name()
+                << " is not where the fluid enters: patch " << bm[j].name() << " has "
+                << (higher ? "the higher pressure" : "the inflow") << " at the start (mean"
+                << " total kinematic pressure " << pJ << " against " << pIn << " m2/s2, flux "
+                << qJ << " against " << qIn << " m3/s, < 0 into the mesh)." << nl
+                << "    Grains would be put in where they leave, outside the mesh, or fed"
+                << " against the flow; valid, the inflow patch: " << key << " "
+                << bm[j].name() << " (or a cyclic patch in a periodic channel)"
+                << exit(FatalIOError);
+        }
+    }
+    return others;
 }
 
 

@@ -103,6 +103,12 @@ protected:
     //- The patch named by keyword key of dict (default deflt), checked
     label findPatch(const dictionary& dict, const word& key, const word& deflt) const;
 
+    //- Patch patchi (keyword key of dict) is where the fluid enters: no
+    //  other open patch has a higher total pressure or an inflow where it
+    //  has none at the start (a cyclic one is legal); the other open,
+    //  uncoupled patches (those grains leave through)
+    wordList checkInflow(const dictionary& dict, const word& key, label patchi) const;
+
 public:
 
     //- Runtime type information

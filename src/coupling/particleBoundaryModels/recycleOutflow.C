@@ -31,6 +31,18 @@ Foam::slurry::particleBoundaryModels::recycleOutflow::recycleOutflow
 {
     checkKeywords(coeffs, {"inletPatch"});
     inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
+    // A grain that leaves through the inlet itself would be put back one
+    // radius outside it and wait for ever: recycling needs an outlet
+    const polyPatch& inlet = mesh_.boundaryMesh()[inletPatch_];
+    if (checkInflow(coeffs, "inletPatch", inletPatch_).empty() && !inlet.coupled())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "keyword inletPatch = " << inlet.name() << " in " << coeffs.name()
+            << " is the only open patch of the mesh: grains leave through it alone and"
+            << " would be put back outside it, waiting for ever; valid, the inflow patch"
+            << " of a channel with an outlet (or a cyclic patch), or particleBoundaryModel"
+            << " remove" << exit(FatalIOError);
+    }
 }
 
 
