@@ -194,6 +194,30 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
         "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
     relaxOverlaps_ = d.onOff("relaxOverlaps", false);
 
+    // constant/g through checkedDict first: OpenFOAM's reader stops on
+    // value (nan 0 0) or (0 -9.81) naming no range, and lets a key given
+    // twice or a misspelt one pass
+    const fileName gFile(mesh_.time().globalPath()/mesh_.time().constant()/"g");
+    if (isFile(gFile))
+    {
+        checkDuplicates(gFile);
+        IFstream is(gFile);
+        dictionary gDict(is);
+        gDict.name() = gFile;
+        checkedDict gc(gDict);
+        gc.allow("dimensions");
+        // (an empty file, or one with a broken header, read as no gravity)
+        if (!gc.found("value"))
+        {
+            FatalIOErrorInFunction(gDict)
+                << "missing keyword value in " << gFile << " (empty, or its FoamFile"
+                << " header broken: the grains would fall with no gravity); valid,"
+                << " value (x y z) in m/s2, components in [-1000, 1000], e.g. (0 -9.81 0),"
+                << " or no constant/g for a run without gravity" << exit(FatalIOError);
+        }
+        gc.vectorValue("value", Zero, 1e3, "m/s2, gravity");
+        gc.checkUnknown();
+    }
     const uniformDimensionedVectorField g
     (
         IOobject("g", mesh_.time().constant(), mesh_, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
