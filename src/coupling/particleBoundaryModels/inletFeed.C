@@ -11,6 +11,8 @@
 #include "volFields.H"
 #include "ListListOps.H"
 #include "OStringStream.H"
+#include "IStringStream.H"
+#include "stringOps.H"
 #include "mathematicalConstants.H"
 
 #include <algorithm>
@@ -109,7 +111,9 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
     startTime_ = readScalar(coeffs, "startTime", 0, 0, GREAT, false, false, "s, the feed starts then");
     if (coeffs.found("ramp"))
     {
+        checkRampTokens(coeffs);
         ramp_ = Function1<scalar>::New("ramp", coeffs);
+        checkRampValues(coeffs);
     }
     checkedDict cd(coeffs);
     if (givenVelocity_)
@@ -183,6 +187,74 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::slurry::particleBoundaryModels::inletFeed::checkRampTokens
+(
+    const dictionary& coeffs
+) const
+{
+    // OpenFOAM's Function1 readers stop on nan or inf (a word where a
+    // number is due) naming no range, and take 1e999 as inf in silence
+    for (const word key : {"ramp", "rampCoeffs"})
+    {
+        const entry* e = coeffs.findEntry(key, keyType::LITERAL);
+        if (!e) continue;
+        OStringStream os;
+        if (e->isDict()) { os << e->dict(); } else { os << e->stream(); }
+        IStringStream is(os.str());
+        token tok;
+        while (is.good() && !is.read(tok).bad() && tok.good())
+        {
+            const bool badWord = tok.isWord()
+             && (stringOps::lower(tok.wordToken()) == "nan" || stringOps::lower(tok.wordToken()) == "inf"
+              || stringOps::lower(tok.wordToken()) == "-nan" || stringOps::lower(tok.wordToken()) == "-inf"
+              || stringOps::lower(tok.wordToken()) == "infinity");
+            if (badWord || (tok.isNumber() && !std::isfinite(tok.number())))
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "keyword " << key << " in " << coeffs.name() << " has the value "
+                    << tok << ", not a finite number: valid, a Function1 of time whose"
+                    << " values lie in [0, 1] (a fraction of concentration)"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+    // A ramp of negative or zero duration is 0 or 1 throughout (OpenFOAM
+    // takes it): a feed that never starts, in silence
+    if (coeffs.isDict("rampCoeffs") && coeffs.subDict("rampCoeffs").found("duration"))
+    {
+        checkedDict rc(coeffs.subDict("rampCoeffs"));
+        rc.number("duration", 1, {0, GREAT, true, false}, "s, the length of the ramp");
+    }
+}
+
+
+void Foam::slurry::particleBoundaryModels::inletFeed::checkRampValues
+(
+    const dictionary& coeffs
+) const
+{
+    // Sampled over the run (a table or a ramp out of [0, 1] at a later
+    // time stops now, not hours into the run; inject() checks every step)
+    const Time& time = mesh_.time();
+    const scalar t0 = max(time.startTime().value(), startTime_);
+    const scalar t1 = max(time.endTime().value(), t0);
+    const label n = 1000;
+    for (label k = 0; k <= n; ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/n;
+        const scalar v = ramp_->value(t);
+        if (!(v >= 0 && v <= 1))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "keyword ramp in " << coeffs.name() << " is " << v << " at time " << t
+                << " s (sampled over the run, " << t0 << " to " << t1 << " s): valid [0, 1]"
+                << " (a fraction of concentration " << concentration_ << ")"
+                << exit(FatalIOError);
+        }
+    }
+}
+
 
 void Foam::slurry::particleBoundaryModels::inletFeed::gatherInlet()
 {

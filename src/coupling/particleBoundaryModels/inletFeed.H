@@ -235,6 +235,10 @@ class inletFeed
 
     //- The inlet's faces gathered from all processors and sorted
     void gatherInlet();
+    //- The ramp's entries hold no nan or inf (OpenFOAM's readers name no
+    //  range), and its values over the run lie in [0, 1]
+    void checkRampTokens(const dictionary& coeffs) const;
+    void checkRampValues(const dictionary& coeffs) const;
     //- Per face of the sorted list, its inflow [m3/s] (all processors)
     scalarField faceInflow() const;
     //- The mesh's extent behind the inlet along its inward normal [m]
