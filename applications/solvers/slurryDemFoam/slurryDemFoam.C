@@ -137,6 +137,7 @@ int main(int argc, char *argv[])
         }
         // Only now, the new time complete: purgeWrite's removal
         runTime.purgeComplete();
+        runTime.reportPace();
 
         runTime.printExecutionTime(Info);
     }

@@ -15,7 +15,11 @@ Description
     - the time controls of system/controlDict are range-checked when read
       (writeInterval > 0, an integer for writeControl timeStep; deltaT > 0;
       endTime not before startTime; purgeWrite a non-negative integer),
-      where OpenFOAM would run to the end writing nothing, or exit at once.
+      where OpenFOAM would run to the end writing nothing, or exit at once;
+      a run of more than maxSteps fluid steps to endTime (default 1e8; a
+      tiny deltaT would make it endless) stops unless maxSteps confirms it,
+      and a run whose pace after its first steps gives more than a day to
+      endTime says so (reportPace()).
 
 \*---------------------------------------------------------------------------*/
 
@@ -27,6 +31,9 @@ Description
 #include "IFstream.H"
 #include "argList.H"
 #include "checkedDict.H"
+
+#include <chrono>
+#include <cmath>
 
 namespace Foam
 {
@@ -42,6 +49,11 @@ class slurryTime
 
     //- Complete write times, oldest first
     FIFOStack<word> complete_;
+
+    //- The pace of the first steps (reportPace): the wall clock at the end
+    //  of the first step, and whether it was reported
+    std::chrono::steady_clock::time_point paceStart_;
+    bool paceDone_;
 
     //- The intervals and counts of a controlDict (also before Time reads
     //  it: writeInterval 0 divides by zero in Time's constructor)
@@ -87,12 +99,40 @@ class slurryTime
         checkIntervals(controlDict());
         checkedDict c(controlDict());
         const scalar end = c.number("endTime", GREAT, {-GREAT, GREAT, false, false});
-        if (controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime" && end < startTime_)
+        const bool toEnd = controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime";
+        if (toEnd && end < startTime_)
         {
             FatalIOErrorInFunction(controlDict())
                 << "keyword endTime = " << end << " in " << controlDict().name()
                 << " is before the start time " << startTime_ << ": the run would end"
                 << " at once; valid endTime >= " << startTime_ << exit(FatalIOError);
+        }
+        // The fluid steps to endTime (with adjustTimeStep at least
+        // (endTime - start)/maxDeltaT): a deltaT of 1e-12 s to endTime 6 is
+        // no run that ends. Long runs are legal: maxSteps confirms one
+        const label maxSteps = c.integer
+        (
+            "maxSteps", 100000000, 1, labelMax,
+            "the most fluid steps from the start time to endTime; raise it to confirm a longer run"
+        );
+        const bool adjust = controlDict().getOrDefault<Switch>("adjustTimeStep", false);
+        const word stepKey(adjust ? "maxDeltaT" : "deltaT");
+        const scalar step = adjust
+            ? controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
+            : controlDict().get<scalar>("deltaT");
+        const scalar nSteps = (end - startTime_)/step;
+        if (toEnd && nSteps > maxSteps)
+        {
+            FatalIOErrorInFunction(controlDict())
+                << "keyword " << stepKey << " = " << step << " in " << controlDict().name()
+                << " gives " << nSteps << " fluid steps from the start time " << startTime_
+                << " to endTime " << end << ", more than maxSteps " << maxSteps
+                << ": at 10 ms a step the run would take " << 0.01*nSteps/3600
+                << " h." << nl << "    Valid, " << stepKey << " >= (endTime - start)/maxSteps = "
+                << (end - startTime_)/maxSteps << " s, or a lower endTime, or, for a run"
+                << " that long, maxSteps (an integer in [1, " << labelMax << "], default 1e8)"
+                << " at least " << std::ceil(nSteps) << " in " << controlDict().name()
+                << exit(FatalIOError);
         }
     }
 
@@ -118,10 +158,44 @@ public:
     slurryTime(const word& ctrlDictName, const argList& args)
     :
         Time(checkFirst(ctrlDictName, args), args),
-        keep_(0)
+        keep_(0),
+        paceDone_(false)
     {
         checkControls();
         takePurge();
+    }
+
+    //- Once, after the first ten steps past the first (start-up left
+    //  out): when the wall time to endTime at that pace and the present
+    //  deltaT exceeds a day, a warning with the step count and the time
+    void reportPace()
+    {
+        if (paceDone_) return;
+        const label done = timeIndex() - startTimeIndex_;
+        const auto now = std::chrono::steady_clock::now();
+        if (done <= 1)
+        {
+            paceStart_ = now;
+            return;
+        }
+        if (done < 11) return;
+        paceDone_ = true;
+        const scalar perStep = returnReduce
+        (
+            std::chrono::duration<scalar>(now - paceStart_).count()/(done - 1), maxOp<scalar>()
+        );
+        const scalar left = (endTime_ - value())/deltaTValue();
+        const scalar hours = perStep*left/3600;
+        if (controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime" && hours > 24)
+        {
+            WarningInFunction
+                << "at the pace of the first " << done - 1 << " steps (" << perStep
+                << " s of wall time a step) the " << left << " fluid steps left to endTime "
+                << endTime_ << " (deltaT " << deltaTValue() << " s) take about " << hours
+                << " h (" << hours/24 << " days)." << nl << "    If that is not meant, stop"
+                << " the run and raise deltaT or lower endTime (" << controlDict().name()
+                << ")" << nl << endl;
+        }
     }
 
     //- After a write time is complete (fluid fields and particles):
