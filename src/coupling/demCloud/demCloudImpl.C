@@ -695,6 +695,25 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     coupling_ = momentumCoupling::New(couplingDict_, mesh_);
     implicitPressure_ = cd.choice("pressureCoupling", "explicit", {"explicit", "implicit"}) == "implicit";
     pressureTheta_ = cd.number("pressureImplicitness", 1, {0, 1, false, false}, "theta, the share of the end-of-step pressure in the grains' force");
+    // theta of an explicit force, or an implicit one on grains held fixed
+    // (their mobility is 0), would be ignored in silence
+    if (!implicitPressure_ && cd.found("pressureImplicitness"))
+    {
+        FatalIOErrorInFunction(couplingDict_)
+            << "keyword pressureImplicitness = " << pressureTheta_ << " in "
+            << couplingDict_.objectPath() << " applies to pressureCoupling implicit only;"
+            << " pressureCoupling is explicit (the default): valid, pressureCoupling"
+            << " implicit with pressureImplicitness in [0, 1], or no pressureImplicitness"
+            << exit(FatalIOError);
+    }
+    if (implicitPressure_ && frozen_)
+    {
+        FatalIOErrorInFunction(couplingDict_)
+            << "keyword pressureCoupling = implicit in " << couplingDict_.objectPath()
+            << " with frozenParticles true: the grains are held fixed, nothing moves"
+            << " them under the pressure and the scheme would act as explicit; valid,"
+            << " pressureCoupling explicit with frozenParticles true" << exit(FatalIOError);
+    }
     // The models and their coefficient dictionaries, from the run-time
     // selection tables: <model>Coeffs only for the selected models (the
     // models check the keywords inside)
