@@ -66,6 +66,7 @@ int main(int argc, char *argv[])
     const slurry::caseLock lock(runTime);
     #include "checkDecomposed.H"
     #include "createMesh.H"
+    #include "checkPimple.H"
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
