@@ -86,6 +86,32 @@ scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
 
+// nu through our check first: OpenFOAM's reader stopped on nu nan or a
+// word naming no range ("attempt to read beyond EOF")
+{
+    const fileName tpFile(runTime.globalPath()/runTime.constant()/"transportProperties");
+    if (isFile(tpFile))
+    {
+        IFstream is(tpFile);
+        dictionary tp(is);
+        tp.name() = tpFile;
+        const entry* e = tp.findEntry("nu", keyType::LITERAL);
+        if (e && !e->isDict())
+        {
+            // nu 1e-6; or nu [0 2 -1 0 0 0 0] 1e-6;: the value is the last token
+            const ITstream& ts = e->stream();
+            if (!ts.size() || !ts[ts.size() - 1].isNumber() || !std::isfinite(ts[ts.size() - 1].number()))
+            {
+                OStringStream found;
+                forAll(ts, i) found << (i ? " " : "") << ts[i];
+                FatalIOErrorInFunction(tp)
+                    << "keyword nu = " << found.str().c_str() << " in " << tpFile
+                    << " is not a finite number; valid (0, inf) (kinematic viscosity, m2/s),"
+                    << " e.g. nu 1e-6; or nu [0 2 -1 0 0 0 0] 1e-6;" << exit(FatalIOError);
+            }
+        }
+    }
+}
 singlePhaseTransportModel laminarTransport(U, phi);
 volScalarField nu("nu", laminarTransport.nu());
 

@@ -74,6 +74,9 @@ class slurryTime
         // (0 wrote the fields with one digit: a restart read other values)
         c.integer("writePrecision", 6, 1, 30, "significant digits of the written fields");
         c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
+        // (a word stopped in OpenFOAM's reader naming no range)
+        c.number("startTime", 0, {-GREAT, GREAT, false, false}, "s");
+        c.number("endTime", GREAT, {-GREAT, GREAT, false, false}, "s, the run ends then (stopAt endTime)");
         // The adjustable step's controls: maxCo or maxDeltaT 0 or negative
         // gave a step of 0 and a floating point exception in the first step
         c.onOff("adjustTimeStep", false, "the fluid time step set by maxCo");
