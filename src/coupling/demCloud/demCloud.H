@@ -96,6 +96,10 @@ public:
     //  last, see write()); the message names the previous complete time
     static void checkStartTime(const Time& runTime);
 
+    //- The start time's fluid fields parse (a truncated U stops naming
+    //  the file and the previous complete time); from checkStartTime
+    static void checkStartFields(const Time& runTime);
+
     //- Advance the particles over one fluid step and update the coupling
     //  fields (porosity and particle source)
     virtual void evolve() = 0;

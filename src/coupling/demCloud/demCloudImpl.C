@@ -981,7 +981,11 @@ void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
 {
     // (parallel: the undecomposed <case>/<time>/particles)
     const fileName file(runTime.globalPath()/runTime.timeName()/"particles");
-    if (isFile(file)) return;
+    if (isFile(file))
+    {
+        checkStartFields(runTime);
+        return;
+    }
     const word prev(previousCompleteTime(runTime));
     if (prev.empty())
     {
@@ -996,6 +1000,56 @@ void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
         << " incomplete (a run stopped while writing it; slurryDemFoam writes the"
         << " particles last, under a temporary name" << (isFile(file + ".tmp") ? ", left there" : "")
         << ")." << nl << restartHint(runTime).c_str() << exit(FatalError);
+}
+
+
+void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
+{
+    // A fluid field of the start time that does not parse (truncated,
+    // overwritten) stopped in OpenFOAM's reader naming the line of the
+    // break, with no word of what to do
+    for (const word f : {"p", "U", "porosity", "particleDragCoeff", "particleForceExplicit"})
+    {
+        const fileName field(runTime.timePath()/f);
+        if (!isFile(field)) continue;
+        const bool threw = FatalError.throwExceptions();
+        const bool threwIO = FatalIOError.throwExceptions();
+        string problem;
+        try
+        {
+            IFstream is(field);
+            IOobject io(f, runTime.timeName(), runTime);
+            // (the header sets the stream's format: binary fields parse)
+            if (!io.readHeader(is))
+            {
+                problem = "it has no FoamFile header";
+            }
+            else
+            {
+                const dictionary d(is);
+                if (!d.found("internalField") || !d.found("boundaryField"))
+                {
+                    problem = "it has no internalField or no boundaryField";
+                }
+            }
+        }
+        catch (const Foam::error& e)
+        {
+            problem = e.message();
+        }
+        FatalError.throwExceptions(threw);
+        FatalIOError.throwExceptions(threwIO);
+        if (problem.size())
+        {
+            FatalErrorInFunction
+                << "cannot read the field file " << field << " of the start time "
+                << runTime.timeName() << ":" << nl << "    " << problem.c_str() << nl
+                << "    the file is truncated or corrupt." << nl
+                << (previousCompleteTime(runTime).empty()
+                    ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
+                << exit(FatalError);
+        }
+    }
 }
 
 
