@@ -30,7 +30,7 @@ Description
         seed          1;                             // default 1
         wallGap       0;           // extra wall clearance / radius, >= 0
         velocity      (0 0 0);     // initial velocity [m/s]
-        maxAttempts   1000000;     // failed attempts for one particle
+        maxAttempts   1000000;     // failed attempts for one particle, [1, 1e8]
     \endverbatim
 
 Usage
@@ -182,9 +182,12 @@ int main(int argc, char *argv[])
         "wallGap", 0, {0, 100, false, false}, "extra wall clearance, a fraction of the radius"
     );
     const vector velocity = sd.vectorValue("velocity", Zero, 1e4, "initial velocity, m/s");
+    // At most 1e8 (about 15 s of tries for one grain; 1e7 take 1.3 s on
+    // the 4 mm segment): maxAttempts 2e9 at a jam tried for 4-5 minutes
+    // before it said so, a larger value for hours
     const label maxAttempts = sd.integer
     (
-        "maxAttempts", 1000000, 1, labelMax, "failed attempts for one particle"
+        "maxAttempts", 1000000, 1, 100000000, "failed attempts for one particle"
     );
     sd.allow("region");  // read by seedingDomain
     sd.checkUnknown();
