@@ -240,7 +240,7 @@ slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
 # The red team (tests/cases/redTeam/inputs, all: tests/cases/redTeam/run -j 2):
 # a fast representative subset, 0 bad
 slurry_case_test(redTeam_subset redTeam/run
-    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff)$")
+    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU)$")
 # One solver per case folder, no stale lock after a kill
 slurry_case_test(caseLock_secondSolverRefused caseLock/run)
 # ... with purgeWrite 1: the old time removed only after the new one is complete
