@@ -53,9 +53,10 @@ namespace Foam
 namespace slurry
 {
 
-//- The scan of checkDuplicates: one file's tokens, scope by scope, into
-//  the scopes of the file that includes it (#include, #includeIfPresent:
-//  the included entries join the scope of the directive)
+//- The scan of checkDuplicates: one file's tokens, scope by scope; a file
+//  it includes (#include, #includeIfPresent) is scanned in scopes of its
+//  own (a key there that the including file gives too is an override, as
+//  the tutorials' shortRun sets endTime again: legal)
 inline void scanDuplicates
 (
     const fileName& file, DynamicList<wordHashSet>& scopes, word& duplicate,
@@ -88,7 +89,9 @@ inline void scanDuplicates
                     {
                         fileName inc(stringOps::expand(t.stringToken(), true));
                         if (!inc.isAbsolute()) inc = file.path()/inc;
-                        scanDuplicates(inc, scopes, duplicate, line, where, nesting + 1);
+                        DynamicList<wordHashSet> own(1);
+                        own.append(wordHashSet());
+                        scanDuplicates(inc, own, duplicate, line, where, nesting + 1);
                     }
                     continue;
                 }
@@ -126,7 +129,7 @@ inline void scanDuplicates
 //- Refuse a keyword given twice in one dictionary level of a file
 //  (OpenFOAM's parser lets the last one win in silence, and resets any
 //  global input mode at every top-level dictionary): a scan of the file's
-//  tokens, scope by scope, the files it includes with them. A missing or
+//  tokens, scope by scope, and of each file it includes. A missing or
 //  unreadable file is left to the reader.
 inline void checkDuplicates(const fileName& file)
 {
@@ -153,7 +156,7 @@ inline void checkDuplicates(const fileName& file)
         const std::string in(where != file ? " of " + where : std::string());
         FatalErrorInFunction
             << "duplicate entry: " << duplicate << " is given twice in " << file
-            << (where != file ? " (with the files it includes)" : "")
+            << (where != file ? " (in a file it includes)" : "")
             << " (the second near line " << line << in.c_str() << "): OpenFOAM would use"
             << " the last one in silence; keep one" << exit(FatalError);
     }
