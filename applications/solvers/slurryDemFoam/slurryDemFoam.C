@@ -34,6 +34,7 @@ Description
 #include "checkTurbulenceProperties.H"
 #include "slurryTime.H"
 #include "caseLock.H"
+#include "postProcessingGuard.H"
 
 #include <malloc.h>
 
@@ -65,6 +66,7 @@ int main(int argc, char *argv[])
     const slurry::caseLock lock(runTime);
     #include "checkDecomposed.H"
     #include "createMesh.H"
+    #include "checkPimple.H"
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
@@ -72,6 +74,10 @@ int main(int argc, char *argv[])
     #include "createFvOptions.H"
     #include "initContinuityErrs.H"
     #include "createReynolds.H"
+
+    // The function objects are built in the first runTime.run(): a stop
+    // from then on leaves no header-only postProcessing file
+    const slurry::postProcessingGuard postProcessing(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
     // The time index of the last particles write
@@ -135,6 +141,7 @@ int main(int argc, char *argv[])
         }
         // Only now, the new time complete: purgeWrite's removal
         runTime.purgeComplete();
+        runTime.reportPace();
 
         runTime.printExecutionTime(Info);
     }
@@ -149,6 +156,7 @@ int main(int argc, char *argv[])
         runTime.purgeComplete();
     }
 
+    postProcessing.finished();
     Info<< "End\n" << endl;
 
     return 0;

@@ -194,6 +194,30 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
         "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
     relaxOverlaps_ = d.onOff("relaxOverlaps", false);
 
+    // constant/g through checkedDict first: OpenFOAM's reader stops on
+    // value (nan 0 0) or (0 -9.81) naming no range, and lets a key given
+    // twice or a misspelt one pass
+    const fileName gFile(mesh_.time().globalPath()/mesh_.time().constant()/"g");
+    if (isFile(gFile))
+    {
+        checkDuplicates(gFile);
+        IFstream is(gFile);
+        dictionary gDict(is);
+        gDict.name() = gFile;
+        checkedDict gc(gDict);
+        gc.allow("dimensions");
+        // (an empty file, or one with a broken header, read as no gravity)
+        if (!gc.found("value"))
+        {
+            FatalIOErrorInFunction(gDict)
+                << "missing keyword value in " << gFile << " (empty, or its FoamFile"
+                << " header broken: the grains would fall with no gravity); valid,"
+                << " value (x y z) in m/s2, components in [-1000, 1000], e.g. (0 -9.81 0),"
+                << " or no constant/g for a run without gravity" << exit(FatalIOError);
+        }
+        gc.vectorValue("value", Zero, 1e3, "m/s2, gravity");
+        gc.checkUnknown();
+    }
     const uniformDimensionedVectorField g
     (
         IOobject("g", mesh_.time().constant(), mesh_, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
@@ -679,6 +703,25 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     coupling_ = momentumCoupling::New(couplingDict_, mesh_);
     implicitPressure_ = cd.choice("pressureCoupling", "explicit", {"explicit", "implicit"}) == "implicit";
     pressureTheta_ = cd.number("pressureImplicitness", 1, {0, 1, false, false}, "theta, the share of the end-of-step pressure in the grains' force");
+    // theta of an explicit force, or an implicit one on grains held fixed
+    // (their mobility is 0), would be ignored in silence
+    if (!implicitPressure_ && cd.found("pressureImplicitness"))
+    {
+        FatalIOErrorInFunction(couplingDict_)
+            << "keyword pressureImplicitness = " << pressureTheta_ << " in "
+            << couplingDict_.objectPath() << " applies to pressureCoupling implicit only;"
+            << " pressureCoupling is explicit (the default): valid, pressureCoupling"
+            << " implicit with pressureImplicitness in [0, 1], or no pressureImplicitness"
+            << exit(FatalIOError);
+    }
+    if (implicitPressure_ && frozen_)
+    {
+        FatalIOErrorInFunction(couplingDict_)
+            << "keyword pressureCoupling = implicit in " << couplingDict_.objectPath()
+            << " with frozenParticles true: the grains are held fixed, nothing moves"
+            << " them under the pressure and the scheme would act as explicit; valid,"
+            << " pressureCoupling explicit with frozenParticles true" << exit(FatalIOError);
+    }
     // The models and their coefficient dictionaries, from the run-time
     // selection tables: <model>Coeffs only for the selected models (the
     // models check the keywords inside)
@@ -946,7 +989,11 @@ void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
 {
     // (parallel: the undecomposed <case>/<time>/particles)
     const fileName file(runTime.globalPath()/runTime.timeName()/"particles");
-    if (isFile(file)) return;
+    if (isFile(file))
+    {
+        checkStartFields(runTime);
+        return;
+    }
     const word prev(previousCompleteTime(runTime));
     if (prev.empty())
     {
@@ -961,6 +1008,56 @@ void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
         << " incomplete (a run stopped while writing it; slurryDemFoam writes the"
         << " particles last, under a temporary name" << (isFile(file + ".tmp") ? ", left there" : "")
         << ")." << nl << restartHint(runTime).c_str() << exit(FatalError);
+}
+
+
+void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
+{
+    // A fluid field of the start time that does not parse (truncated,
+    // overwritten) stopped in OpenFOAM's reader naming the line of the
+    // break, with no word of what to do
+    for (const word f : {"p", "U", "porosity", "particleDragCoeff", "particleForceExplicit"})
+    {
+        const fileName field(runTime.timePath()/f);
+        if (!isFile(field)) continue;
+        const bool threw = FatalError.throwExceptions();
+        const bool threwIO = FatalIOError.throwExceptions();
+        string problem;
+        try
+        {
+            IFstream is(field);
+            IOobject io(f, runTime.timeName(), runTime);
+            // (the header sets the stream's format: binary fields parse)
+            if (!io.readHeader(is))
+            {
+                problem = "it has no FoamFile header";
+            }
+            else
+            {
+                const dictionary d(is);
+                if (!d.found("internalField") || !d.found("boundaryField"))
+                {
+                    problem = "it has no internalField or no boundaryField";
+                }
+            }
+        }
+        catch (const Foam::error& e)
+        {
+            problem = e.message();
+        }
+        FatalError.throwExceptions(threw);
+        FatalIOError.throwExceptions(threwIO);
+        if (problem.size())
+        {
+            FatalErrorInFunction
+                << "cannot read the field file " << field << " of the start time "
+                << runTime.timeName() << ":" << nl << "    " << problem.c_str() << nl
+                << "    the file is truncated or corrupt." << nl
+                << (previousCompleteTime(runTime).empty()
+                    ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
+                << exit(FatalError);
+        }
+    }
 }
 
 
