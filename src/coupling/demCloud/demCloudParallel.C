@@ -88,6 +88,10 @@ class Foam::slurry::demCloudImpl<Dim>::exchange
     //- Ghost range of the last rebuild [m]
     scalar range_;
 
+    //- The substeps' message buffers, per processor (kept: the ghost
+    //  states of every substep allocate nothing)
+    List<scalarList> stateRecv_, stateSend_;
+
 public:
 
     // Communication statistics (this processor, since the start)
@@ -544,7 +548,10 @@ public:
         const label tag = UPstream::msgType();
         const label start = UPstream::nRequests();
         const label head = flag ? 1 : 0;
-        List<scalarList> recvBuf(nProcs_), sendBuf(nProcs_);
+        List<scalarList>& recvBuf = stateRecv_;
+        List<scalarList>& sendBuf = stateSend_;
+        recvBuf.setSize(nProcs_);
+        sendBuf.setSize(nProcs_);
         for (label p = 0; p < nProcs_; ++p)
         {
             if (p == me_ || (!flag && !recvGhosts_[p])) continue;
