@@ -178,10 +178,14 @@ void System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
     particles_.position[i] = x;
     particles_.velocity[i] += dv;
     forcesValid_ = false;
-    // Beyond half the skin from its place at the last build (or wrapped
-    // through a periodic side) the list might miss a pair: rebuild
+    // Beyond half the skin of the last build from its place then (or
+    // wrapped through a periodic side) the list might miss a pair: rebuild.
+    // The build's skin, kept: skin() scans every particle, and displace is
+    // called for every particle (pressureCoupling implicit)
     const auto& ref = neighbours_.referencePosition;
-    if (i >= ref.size() || (x - ref[i]).squaredNorm() > 0.25 * skin() * skin()) listValid_ = false;
+    if (listValid_ &&
+        (i >= ref.size() || (x - ref[i]).squaredNorm() > 0.25 * listSkin_ * listSkin_))
+        listValid_ = false;
 }
 
 template <int Dim>
@@ -260,6 +264,7 @@ void System<Dim>::rebuild(bool sort)
         neighbours_.bin(p.position, box_, reach); // now the identity order
     }
     // Without lubrication contacts start at the real radius.
+    listSkin_ = skinLength;
     neighbours_.build(p, reachRadius(), box_, config_.walls, skinLength);
 
     std::vector<Index> previousToNew(listToCurrent_.size(), NeighbourList<Dim>::invalidIndex);
@@ -713,6 +718,7 @@ void System<Dim>::redistribute()
     // The list over owned particles and ghosts (in the exchange's order)
     const std::size_t owned = size(), n = p.size();
     neighbours_.bin(p.position, box_, reachOf());
+    listSkin_ = skinLength;
     neighbours_.build(p, reachRadius(), box_, config_.walls, skinLength, owned);
     listToCurrent_.resize(n);
     std::iota(listToCurrent_.begin(), listToCurrent_.end(), Index(0));

@@ -193,6 +193,7 @@ private:
     std::vector<Index> listToCurrent_;
     bool listValid_ = false;
     bool forcesValid_ = false;
+    double listSkin_ = 0.0; // the skin of the last list build
     double time_ = 0.0;
     double dragTime_ = 0.0;
     std::size_t builds_ = 0;
