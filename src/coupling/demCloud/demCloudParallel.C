@@ -129,7 +129,9 @@ public:
         period_(DemVec::Zero()),
         sendGhosts_(nProcs_),
         recvGhosts_(nProcs_, 0),
-        range_(0)
+        range_(0),
+        stateRecv_(nProcs_),
+        stateSend_(nProcs_)
     {
         const boundBox local(cloud.mesh_.points(), false);
         List<boundBox> boxes(nProcs_);
@@ -550,8 +552,6 @@ public:
         const label head = flag ? 1 : 0;
         List<scalarList>& recvBuf = stateRecv_;
         List<scalarList>& sendBuf = stateSend_;
-        recvBuf.setSize(nProcs_);
-        sendBuf.setSize(nProcs_);
         for (label p = 0; p < nProcs_; ++p)
         {
             if (p == me_ || (!flag && !recvGhosts_[p])) continue;

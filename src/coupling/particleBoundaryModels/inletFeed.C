@@ -209,10 +209,9 @@ void Foam::slurry::particleBoundaryModels::inletFeed::checkRampTokens
         token tok;
         while (is.good() && !is.read(tok).bad() && tok.good())
         {
-            const bool badWord = tok.isWord()
-             && (stringOps::lower(tok.wordToken()) == "nan" || stringOps::lower(tok.wordToken()) == "inf"
-              || stringOps::lower(tok.wordToken()) == "-nan" || stringOps::lower(tok.wordToken()) == "-inf"
-              || stringOps::lower(tok.wordToken()) == "infinity");
+            static const wordHashSet notFinite{"nan", "-nan", "inf", "-inf", "infinity"};
+            const bool badWord =
+                tok.isWord() && notFinite.found(stringOps::lower(tok.wordToken()));
             if (badWord || (tok.isNumber() && !std::isfinite(tok.number())))
             {
                 FatalIOErrorInFunction(coeffs)

@@ -497,22 +497,20 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
         // Distributed: the decision and the ghosts' states in one round of
         // messages, unless frozen particles may be released first (their
         // exact state must reach the ghosts)
-        bool ghostsFresh = false;
-        if (exchange_ && flight_.engaged)
-            rebuildNow = exchange_->any(rebuildNow);
-        else if (exchange_) {
+        const bool fused = exchange_ && !flight_.engaged;
+        if (fused) {
             ghostStates_.resize(ghosts_);
             rebuildNow = exchange_->anyElseUpdateGhosts(rebuildNow, *this, ghostStates_);
             if (!rebuildNow) applyGhostStates();
-            ghostsFresh = !rebuildNow;
-        }
+        } else if (exchange_)
+            rebuildNow = exchange_->any(rebuildNow);
         // Positions are at (s + 1) dt, velocities at (s + 1/2) dt
         if (flight_.engaged && (rebuildNow || flight_.budgetExceeded))
             releaseFrozen((s + 1) * dt, (s + 0.5) * dt, s + 1);
         if (exchange_) {
             if (rebuildNow)
                 redistribute();
-            else if (!ghostsFresh)
+            else if (!fused)
                 refreshGhosts();
         } else if (rebuildNow)
             rebuild();

@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  slurryFoam: CFD-DEM for dense sand-water slurries in narrow channels
+  SPDX-License-Identifier: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    demCloud: the start time of a run (a restart) checked, and the hint
+    that names the previous complete time (a time directory with its
+    particles file). Included by demCloudImpl.C.
+
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The latest time before the current one with a particles file (a
+// complete time directory), or "" if none
+Foam::word previousCompleteTime(const Foam::Time& runTime)
+{
+    const Foam::instantList times(runTime.times());
+    Foam::word prev;
+    for (const Foam::instant& t : times)
+    {
+        if
+        (
+            t.value() < runTime.value() - 0.5*Foam::SMALL*Foam::mag(runTime.value())
+         && Foam::isFile(runTime.globalPath()/t.name()/"particles")
+        )
+        {
+            prev = t.name();
+        }
+    }
+    return prev;
+}
+
+Foam::string restartHint(const Foam::Time& runTime)
+{
+    const Foam::word prev(previousCompleteTime(runTime));
+    if (prev.empty())
+    {
+        return "    No earlier time has a particles file: seed the particles"
+            " again (seedParticles, system/seedParticlesDict).";
+    }
+    return "    The previous complete time is " + prev + ": remove "
+        + (Foam::Pstream::parRun() ? Foam::string("processor*/" + runTime.timeName() + " and "
+            + runTime.globalPath()/runTime.timeName()) : Foam::string(runTime.timePath()))
+        + " to restart from it (startFrom latestTime), or"
+        " set startFrom startTime; startTime " + prev + "; in system/controlDict.";
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
+{
+    // (parallel: the undecomposed <case>/<time>/particles)
+    const fileName file(runTime.globalPath()/runTime.timeName()/"particles");
+    if (isFile(file))
+    {
+        checkStartFields(runTime);
+        return;
+    }
+    const word prev(previousCompleteTime(runTime));
+    if (prev.empty())
+    {
+        FatalErrorInFunction
+            << "no particles file " << file << " at the start time " << runTime.timeName()
+            << " (the case has constant/demProperties)." << nl
+            << "    Seed the particles first: seedParticles (system/seedParticlesDict)"
+            << exit(FatalError);
+    }
+    FatalErrorInFunction
+        << "time directory " << runTime.globalPath()/runTime.timeName() << " has no particles file: it is"
+        << " incomplete (a run stopped while writing it; slurryDemFoam writes the"
+        << " particles last, under a temporary name" << (isFile(file + ".tmp") ? ", left there" : "")
+        << ")." << nl << restartHint(runTime).c_str() << exit(FatalError);
+}
+
+
+void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
+{
+    // A fluid field of the start time that does not parse (truncated,
+    // overwritten) stopped in OpenFOAM's reader naming the line of the
+    // break, with no word of what to do
+    for (const word f : {"p", "U", "porosity", "particleDragCoeff", "particleForceExplicit"})
+    {
+        const fileName field(runTime.timePath()/f);
+        if (!isFile(field)) continue;
+        const bool threw = FatalError.throwExceptions();
+        const bool threwIO = FatalIOError.throwExceptions();
+        string problem;
+        try
+        {
+            IFstream is(field);
+            IOobject io(f, runTime.timeName(), runTime);
+            // (the header sets the stream's format: binary fields parse)
+            if (!io.readHeader(is))
+            {
+                problem = "it has no FoamFile header";
+            }
+            else
+            {
+                const dictionary d(is);
+                if (!d.found("internalField") || !d.found("boundaryField"))
+                {
+                    problem = "it has no internalField or no boundaryField";
+                }
+            }
+        }
+        catch (const Foam::error& e)
+        {
+            problem = e.message();
+        }
+        FatalError.throwExceptions(threw);
+        FatalIOError.throwExceptions(threwIO);
+        if (problem.size())
+        {
+            FatalErrorInFunction
+                << "cannot read the field file " << field << " of the start time "
+                << runTime.timeName() << ":" << nl << "    " << problem.c_str() << nl
+                << "    the file is truncated or corrupt." << nl
+                << (previousCompleteTime(runTime).empty()
+                    ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
+                << exit(FatalError);
+        }
+    }
+}
+
+
+// ************************************************************************* //
