@@ -191,6 +191,7 @@ foreach(k integer section switch direction)
 endforeach()
 slurry_case_test(channelStats_short_run_warned channelStats/shortRunWarning)
 slurry_case_test(channelStats_stop_at_steady     channelStats/stopAtSteady)
+slurry_case_test(channelStats_steady_spin_up     channelStats/spinUp -t 2)
 
 # channelFlowState (tests/cases/flowState/run documents each): on a 0.1 m
 # fed channel the front follows the integral of the sand's mean velocity

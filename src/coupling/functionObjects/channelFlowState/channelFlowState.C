@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "channelFlowState.H"
+#include "windowTrend.H"
 #include "demCloud.H"
 #include "checkedDict.H"
 #include "functionObjectKeywords.H"
@@ -45,6 +46,7 @@ Foam::functionObjects::channelFlowState::channelFlowState
     clogDuration_(1),
     averagingWindow_(1),
     steadyTolerance_(0.02),
+    projectDrift_(true),
     startupTime_(0),
     front_(0),
     travelled_(0),
@@ -147,6 +149,7 @@ bool Foam::functionObjects::channelFlowState::read(const dictionary& dict)
     (
         "steadyTolerance", 0.02, {0, 1, true, false}, "relative difference of two windows"
     );
+    projectDrift_ = cd.onOff("projectDrift", true);
     startupTime_ = cd.number("startupTime", start, {0, GREAT, false, true}, "s, no window before");
     cd.checkUnknown();
     windowStart_ = startupTime_;
@@ -161,7 +164,9 @@ void Foam::functionObjects::channelFlowState::warnUndecidable(const dictionary& 
     // undecided, or no clog be found, without a word until the end
     const scalar start = time_.startTime().value();
     const scalar end = time_.endTime().value();
-    const scalar need = max(startupTime_, start) + 2*averagingWindow_;
+    // Two windows to compare, and a third for the drift (projectDrift)
+    const label windows = projectDrift_ ? 3 : 2;
+    const scalar need = max(startupTime_, start) + windows*averagingWindow_;
     const scalar room = end - max(startupTime_, start);
     if (room <= 0)
     {
@@ -169,18 +174,20 @@ void Foam::functionObjects::channelFlowState::warnUndecidable(const dictionary& 
             << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
             << startupTime_ << " s is not before endTime " << end << " s: no averagingWindow"
             << " ends in this run, and the state stays undecided (clogs are still found)."
-            << " For a state: startupTime at most endTime - 2 x averagingWindow = "
-            << end - 2*averagingWindow_ << " s, or a later endTime" << endl;
+            << " For a state: startupTime at most endTime - " << windows
+            << " x averagingWindow = " << end - windows*averagingWindow_
+            << " s, or a later endTime" << endl;
     }
     else if (need > end + timeTol*max(mag(end), averagingWindow_))
     {
         IOWarningInFunction(dict)
             << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
-            << startupTime_ << " s + 2 x averagingWindow " << averagingWindow_ << " s = "
-            << need << " s is beyond endTime " << end << " s: the state needs two whole windows"
+            << startupTime_ << " s + " << windows << " x averagingWindow " << averagingWindow_
+            << " s = " << need << " s is beyond endTime " << end << " s: the state needs "
+            << windows << " whole windows" << (projectDrift_ ? " (projectDrift)" : "")
             << " and stays undecided in this run (clogs are still found). For a state: "
-            << "averagingWindow at most (endTime - max(startupTime, startTime))/2 = "
-            << 0.5*room << " s, or a later endTime"
+            << "averagingWindow at most (endTime - max(startupTime, startTime))/" << windows
+            << " = " << room/windows << " s, or a later endTime"
             << endl;
     }
     if (clogDuration_ > end - start + timeTol*max(mag(end), clogDuration_))
@@ -358,9 +365,15 @@ Foam::functionObjects::channelFlowState::classify() const
     if (n < 2) return undecided;
     const scalar a = windows_[n - 2], b = windows_[n - 1];
     if (mag(b) <= packVelocity_) return stopped;
-    const bool steady = mag(a - b) <= steadyTolerance_*max(mag(a), mag(b));
+    const bool steady = slurry::windowTrend
+    (
+        n >= 3 ? windows_[n - 3] : 0, n >= 3, a, b, steadyTolerance_, projectDrift_
+    ).steady;
     const bool quiet = packs_.empty() && !frontStalled_
         && lastEvent_ < windowStart_ - 2*averagingWindow_;
+    // Two close windows and nothing else yet: the drift needs a third
+    const bool close = mag(a - b) <= steadyTolerance_*max(mag(a), mag(b));
+    if (quiet && close && projectDrift_ && n < 3) return undecided;
     return steady && quiet ? flowing : intermittent;
 }
 
@@ -400,7 +413,8 @@ Foam::string Foam::functionObjects::channelFlowState::summary() const
             break;
         case flowing:
             os  << "sand at " << windows_[n - 1] << " m/s, steady within " << steadyTolerance_
-                << " over two " << averagingWindow_ << " s windows";
+                << " over two " << averagingWindow_ << " s windows"
+                << (projectDrift_ ? ", the drift projected" : "");
             break;
         case intermittent:
             os  << "sand moving but not steady (the last two " << averagingWindow_
@@ -413,7 +427,8 @@ Foam::string Foam::functionObjects::channelFlowState::summary() const
                 << averagingWindow_ << " s window, no pack";
             break;
         default:
-            os  << "fewer than two " << averagingWindow_ << " s windows after t = "
+            os  << "fewer than " << (projectDrift_ ? "three " : "two ") << averagingWindow_
+                << " s windows after t = "
                 << startupTime_ << " s (sand at " << sand_ << " m/s)";
             break;
     }

@@ -32,14 +32,17 @@ Description
       clogged       a clog is present now;
       flowing       no clog, the sand's mean velocities over the last two
                     averagingWindows (after startupTime) within
-                    steadyTolerance (relative) and above packVelocity, and
+                    steadyTolerance (relative), with projectDrift (default
+                    true) the drift continued from the last three windows
+                    within it too (windowTrend.H), above packVelocity, and
                     no pack formed or released and no front stall or
                     restart within those two windows;
       stopped       no clog, the last window's mean below packVelocity (sand
                     at rest below the pack concentration);
       intermittent  otherwise: moving but not steady (stop-go: packs that
                     form and release, a front stalling and restarting);
-      undecided     fewer than two complete windows and no clog. A run
+      undecided     fewer than two complete windows (three with
+                    projectDrift, unless the sand is stopped) and no clog. A run
                     whose endTime leaves no room for two windows after
                     startupTime (or for a pack to last clogDuration) is
                     warned of at start, naming the keywords and the
@@ -81,6 +84,7 @@ Usage
         clogDuration    0.1;        // [s] default a tenth of the run, (0, inf)
         averagingWindow 0.2;        // [s] default a tenth of the run, (0, inf)
         steadyTolerance 0.02;       // default 0.02, (0, 1]
+        projectDrift    true;       // default true: the drift's continuation too
         startupTime     0;          // [s] default the start time, [0, inf)
     }
     \endverbatim
@@ -135,6 +139,7 @@ private:
         scalar clogDuration_;
         scalar averagingWindow_;
         scalar steadyTolerance_;
+        Switch projectDrift_;
         scalar startupTime_;
 
     // State (on the master)

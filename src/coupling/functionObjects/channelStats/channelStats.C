@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "channelStats.H"
+#include "windowTrend.H"
 #include "demCloud.H"
 #include "volFields.H"
 #include "addToRunTimeSelectionTable.H"
@@ -38,10 +39,6 @@ Foam::List<T> gatherOnMaster(const Foam::List<T>& local)
     return ListListOps::combine<List<T>>(all, accessOp<List<T>>());
 }
 
-bool withinTolerance(const Foam::scalar a, const Foam::scalar b, const Foam::scalar tol)
-{
-    return Foam::mag(a - b) <= tol*Foam::max(Foam::mag(a), Foam::mag(b));
-}
 
 } // End anonymous namespace
 
@@ -236,6 +233,7 @@ Foam::functionObjects::channelStats::channelStats
     clogDuration_(0),
     stopAtClog_(false),
     stopAtSteady_(false),
+    projectDrift_(true),
     progress_(false),
     nBins_(20),
     sMin_(0), sMax_(0), windowVolume_(0), windowArea_(0), twoD_(false),
@@ -245,7 +243,8 @@ Foam::functionObjects::channelStats::channelStats
     sandVelocity_(0), fluidVelocity_(0), nWindow_(0), cv_(0),
     areaFraction_(0),
     steadyStart_(0), steadySumDt_(0), steadySumSand_(0), steadySumFluid_(0),
-    nSteadyWindows_(0), prevSand_(0), prevFluid_(0), steadyFound_(false),
+    nSteadyWindows_(0), prevSand_(0), prevFluid_(0), prev2Sand_(0),
+    prev2Fluid_(0), steadyFound_(false),
     lastDiff_(-1), prevDiff_(-1),
     startClock_(runTime.elapsedClockTime()), startSimTime_(runTime.value()),
     refVolume_(0), refSandSum_(0), refDt_(0), referenceDone_(false),
@@ -325,6 +324,7 @@ bool Foam::functionObjects::channelStats::read(const dictionary& dict)
     );
     stopAtClog_ = cd.onOff("stopAtClog", false);
     stopAtSteady_ = cd.onOff("stopAtSteady", false);
+    projectDrift_ = cd.onOff("projectDrift", true);
     progress_ = cd.onOff("progress", false);
     nBins_ = cd.integer("nBins", 20, 1, 1000000, "bins along direction for the clog's stretch");
     cd.checkUnknown();
@@ -350,14 +350,17 @@ void Foam::functionObjects::channelStats::warnUndetectable(const dictionary& dic
     const scalar end = time_.endTime().value();
     const scalar start = max(startupTime_, time_.startTime().value());
     const scalar tol = 1e-9*max(mag(end), averagingWindow_);
-    if (start + 2*averagingWindow_ > end + tol)
+    // Two windows to compare, and a third for the drift (projectDrift)
+    const label windows = projectDrift_ ? 3 : 2;
+    if (start + windows*averagingWindow_ > end + tol)
     {
         IOWarningInFunction(dict)
             << type() << ' ' << name() << " in " << dict.name() << ": startupTime "
-            << startupTime_ << " s + 2 x averagingWindow " << averagingWindow_ << " s is beyond"
-            << " endTime " << end << " s: the steady state needs two whole windows and cannot be"
+            << startupTime_ << " s + " << windows << " x averagingWindow " << averagingWindow_
+            << " s is beyond endTime " << end << " s: the steady state needs " << windows
+            << " whole windows" << (projectDrift_ ? " (projectDrift)" : "") << " and cannot be"
             << " found in this run" << (stopAtSteady_ ? " (stopAtSteady will not stop it)" : "")
-            << ". For it: averagingWindow at most " << max(0.5*(end - start), scalar(0))
+            << ". For it: averagingWindow at most " << max((end - start)/windows, scalar(0))
             << " s, or a later endTime" << endl;
     }
     if (start + referenceTime_ + clogDuration_ > end + tol)
@@ -498,15 +501,15 @@ void Foam::functionObjects::channelStats::reportProgress(const scalar t) const
     // differences shrink, the windows a geometric decrease still needs
     scalar simLeft = endTime - t;
     bool extrapolated = false;
-    if
-    (
-        !steadyFound_ && lastDiff_ > steadyTolerance_ && prevDiff_ > lastDiff_
-    )
+    // The difference the test needs: steadyTolerance, and with
+    // projectDrift small enough that its continuation q d/(1 - q) is too
+    const scalar q = prevDiff_ > 0 ? lastDiff_/prevDiff_ : 1;
+    const scalar target = projectDrift_ && q > 0
+      ? steadyTolerance_*min(scalar(1), (1 - q)/q)
+      : steadyTolerance_;
+    if (!steadyFound_ && lastDiff_ > target && q < 1 && target > 0)
     {
-        const scalar windows = std::ceil
-        (
-            std::log(steadyTolerance_/lastDiff_)/std::log(lastDiff_/prevDiff_)
-        );
+        const scalar windows = std::ceil(std::log(target/lastDiff_)/std::log(q));
         const scalar nextClose = steadyStart_ + averagingWindow_;
         const scalar toSteady = nextClose - t + (windows - 1)*averagingWindow_;
         extrapolated = toSteady < simLeft;
@@ -562,29 +565,41 @@ void Foam::functionObjects::channelStats::detectSteady
         prevDiff_ = lastDiff_;
         lastDiff_ = max(relDiff(sand, prevSand_), relDiff(fluid, prevFluid_));
     }
-    if
+    const bool haveThird = nSteadyWindows_ >= 3;
+    const slurry::windowTrendResult sandTrend = slurry::windowTrend
     (
-        nSteadyWindows_ >= 2
-     && withinTolerance(sand, prevSand_, steadyTolerance_)
-     && withinTolerance(fluid, prevFluid_, steadyTolerance_)
-    )
+        prev2Sand_, haveThird, prevSand_, sand, steadyTolerance_, projectDrift_
+    );
+    const slurry::windowTrendResult fluidTrend = slurry::windowTrend
+    (
+        prev2Fluid_, haveThird, prevFluid_, fluid, steadyTolerance_, projectDrift_
+    );
+    if (nSteadyWindows_ >= 2 && sandTrend.steady && fluidTrend.steady)
     {
         steadyFound_ = true;
         const scalar ratio = mag(fluid) > VSMALL ? sand/fluid : 0;
         OStringStream line;
         line<< "steady state at t = " << t << " s (windows of "
             << averagingWindow_ << " s within " << steadyTolerance_
+            << (projectDrift_ ? ", drift projected" : "")
             << "): sand " << sand << " m/s, fluid " << fluid
             << " m/s, ratio " << ratio;
+        if (projectDrift_)
+        {
+            line<< "; the drift projects to sand " << sandTrend.projected
+                << ", fluid " << fluidTrend.projected << " m/s";
+        }
         Info<< type() << ' ' << name() << ": " << line.str().c_str() << nl << endl;
 
         OStringStream row;
         row << t << tab << sand << tab << fluid << tab << ratio << tab
-            << averagingWindow_ << tab << steadyTolerance_;
+            << averagingWindow_ << tab << steadyTolerance_ << tab
+            << sandTrend.projected << tab << fluidTrend.projected;
         writeReport
         (
             "steadyState",
-            "# " + line.str() + "\n# time\tsand\tfluid\tratio\taveragingWindow\ttolerance\n"
+            "# " + line.str() + "\n# time\tsand\tfluid\tratio\taveragingWindow"
+            "\ttolerance\tsandProjected\tfluidProjected\n"
           + row.str()
         );
         if (stopAtSteady_)
@@ -594,6 +609,8 @@ void Foam::functionObjects::channelStats::detectSteady
             const_cast<Time&>(time_).writeAndEnd();
         }
     }
+    prev2Sand_ = prevSand_;
+    prev2Fluid_ = prevFluid_;
     prevSand_ = sand;
     prevFluid_ = fluid;
     steadyStart_ = t;

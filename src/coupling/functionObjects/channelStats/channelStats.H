@@ -34,8 +34,13 @@ Description
 
     Steady state: consecutive windows of averagingWindow seconds (after
     startupTime) whose mean sand and fluid velocities differ by less than
-    steadyTolerance (relative) -> reported once and written to
-    steadyState.dat.
+    steadyTolerance (relative) and, with projectDrift (default true), whose
+    drift, continued geometrically from the last three windows, stays
+    within steadyTolerance too (windowTrend.H: a slow spin-up passes the
+    two-window test long before it is steady) -> reported once, with the
+    level the drift projects to, and written to steadyState.dat. Choose
+    averagingWindow a fraction of the slowest relaxation, e.g. a third of
+    the viscous time (W/pi)^2/nu of a W wide channel (0.5 s at 4 mm).
 
     Clog: the sand flux through the section over the last clogDuration
     seconds below clogFraction times its reference (its mean over
@@ -70,6 +75,7 @@ Usage
         section         0.25;           // position along direction
         averagingWindow 0.05;           // [s]
         steadyTolerance 0.02;
+        projectDrift    true;           // the drift's continuation too
         startupTime     0.02;           // [s] ignored by both detectors
         referenceTime   0.02;           // [s]
         clogFraction    0.1;
@@ -124,6 +130,7 @@ class channelStats
         scalar clogDuration_;
         Switch stopAtClog_;
         Switch stopAtSteady_;
+        Switch projectDrift_;
         Switch progress_;
         label nBins_;
 
@@ -153,6 +160,8 @@ class channelStats
         scalar steadyStart_, steadySumDt_, steadySumSand_, steadySumFluid_;
         label nSteadyWindows_;
         scalar prevSand_, prevFluid_;
+        //- The means of the window before those (projectDrift)
+        scalar prev2Sand_, prev2Fluid_;
         bool steadyFound_;
         //- Relative difference of the last two windows (larger of sand and
         //  fluid) and of the two before; negative: not yet compared
