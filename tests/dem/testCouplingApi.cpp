@@ -301,6 +301,45 @@ TYPED_TEST(CouplingApi, displaceBeyondTheSkinRebuilds)
     EXPECT_EQ(system.contactCounts().particleParticle, 1u);
 }
 
+// The correction respects the walls: a displacement into a wall is cut
+// where the surfaces touch (or where the grain already overlaps it), one
+// away from it or along it is not; through the listed wall pairs for a
+// small displacement, through every wall for a large one.
+TYPED_TEST(CouplingApi, displaceIntoAWallIsCutAtContact)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config;
+    config.contact.lubrication = false;
+    config.walls.push_back(Wall<Dim>::plane(Vec<Dim>::Zero(), unit<Dim>(1)));
+    System<Dim> system(config);
+    const Vec<Dim> up = unit<Dim>(1), along = unit<Dim>(0);
+    system.addParticle(0, 3.0 * a * up, Vec<Dim>::Zero(), a, a, density); // clear
+    system.addParticle(1, 1.02 * a * up + 6.0 * a * along, Vec<Dim>::Zero(), a, a, density);
+    system.addParticle(2, 0.9 * a * up + 12.0 * a * along, Vec<Dim>::Zero(), a, a, density);
+    system.addParticle(3, 2.0 * a * up + 18.0 * a * along, Vec<Dim>::Zero(), a, a, density);
+    system.advance(1.0e-9, 1); // a list: particles 1 and 2 are paired with the wall
+    auto height = [&](ParticleId id) { return system.positions()[system.indexOf(id)][1]; };
+    // large (every wall): 3a above, moved down 5a, stops touching at a
+    EXPECT_NEAR(system.displace(system.indexOf(0), -5.0 * a * up, -up), 3.0 * a, 1e-12 * a);
+    EXPECT_NEAR(height(0), a, 1e-12 * a);
+    EXPECT_NEAR(system.velocities()[system.indexOf(0)][1], -1.0, 1e-12); // the kick stays
+    // small (the listed pair): 1.02a above, moved down 0.1a, stops at a
+    EXPECT_NEAR(system.displace(system.indexOf(1), -0.1 * a * up, Vec<Dim>::Zero()), 0.08 * a,
+                1e-12 * a);
+    EXPECT_NEAR(height(1), a, 1e-12 * a);
+    // overlapping already (about 0.9a; the advance pushed it up a little):
+    // no deeper, and along the wall free
+    const double overlapping = height(2);
+    const double x2 = system.positions()[system.indexOf(2)][0];
+    const Vec<Dim> step = -0.05 * a * up + 0.05 * a * along;
+    EXPECT_NEAR(system.displace(system.indexOf(2), step, Vec<Dim>::Zero()), 0.05 * a, 1e-12 * a);
+    EXPECT_NEAR(height(2), overlapping, 1e-12 * a);
+    EXPECT_NEAR(system.positions()[system.indexOf(2)][0], x2 + 0.05 * a, 1e-12 * a);
+    // away from the wall: as asked
+    EXPECT_EQ(system.displace(system.indexOf(3), 0.5 * a * up, Vec<Dim>::Zero()), 0.0);
+    EXPECT_NEAR(height(3), 2.5 * a, 1e-12 * a);
+}
+
 TYPED_TEST(CouplingApi, nonFiniteStateNamesParticle)
 {
     constexpr int Dim = TypeParam::value;

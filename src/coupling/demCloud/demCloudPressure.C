@@ -86,14 +86,31 @@ void Foam::slurry::demCloudImpl<Dim>::correctForPressure(const volScalarField& p
     if (frozen_) return;
     const volVectorField gradp(fvc::grad(pCorrection));
     const scalar rho = fields_.rho.value();
+    // A displacement into a wall is cut where the surfaces touch (the
+    // wall's contact would hold the grain there); the log says how often
+    label cut = 0;
+    scalar largestCut = 0;
     forEachPressureResponse
     (
         [&](std::size_t i, label c, scalar Vp, scalar dx, scalar dv)
         {
             const vector F(-pressureTheta_*rho*Vp*gradp[c]);
-            system_->displace(i, toDem(dx*F), toDem(dv*F));
+            const scalar length = system_->displace(i, toDem(dx*F), toDem(dv*F));
+            if (length > 0)
+            {
+                ++cut;
+                largestCut = max(largestCut, length);
+            }
         }
     );
+    reduce(cut, sumOp<label>());
+    reduce(largestCut, maxOp<scalar>());
+    if (cut)
+    {
+        Info<< "DEM: the pressure correction's displacement into a wall cut for " << cut
+            << " grains (largest cut " << largestCut << " m): a fluid step this large"
+            << " moves grains against the walls within one step" << endl;
+    }
     // Located as after the substeps: a grain moved into another
     // processor's cells migrates, one through an open patch leaves
     // (counted), one through a wall stops the run

@@ -170,10 +170,42 @@ void System<Dim>::setPosition(std::size_t i, const Vector& position)
 }
 
 template <int Dim>
-void System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
+double System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
 {
     if (i >= size()) throw std::out_of_range("displace: bad index");
-    Vector x = particles_.position[i] + dx;
+    const Vector start = particles_.position[i];
+    Vector x = start + dx;
+    // Walls see positions wrapped (particles drift past periodic seams
+    // unwrapped between list builds), so does the check
+    Vector from = start;
+    box_.wrap(from);
+    Vector to = from + dx;
+    const double a = particles_.radius[i];
+    auto holdAt = [&](const Wall<Dim>& wall) {
+        const Vector q = closestPoint(wall, from);
+        const Vector d = from - q;
+        const double s = d.norm();
+        if (!(s > 0.0)) return;
+        const Vector n = d / s; // from the wall towards the particle
+        const double floor = std::min(s, a);
+        const double after = (to - q).dot(n);
+        if (after < floor) to += (floor - after) * n;
+    };
+    const std::vector<Wall<Dim>>& walls = config_.walls;
+    if (!walls.empty()) {
+        const bool far = dx.squaredNorm() > 0.25 * listSkin_ * listSkin_;
+        const auto& owner = neighbours_.wallParticle;
+        if (far || !listValid_ || neighbours_.wallIndex.size() != owner.size()) {
+            for (const Wall<Dim>& w : walls) holdAt(w);
+        } else {
+            // The particle's pairs, grouped by particle in index order
+            const auto range = std::equal_range(owner.begin(), owner.end(), Index(i));
+            for (auto k = range.first; k != range.second; ++k)
+                holdAt(walls[neighbours_.wallIndex[std::size_t(k - owner.begin())]]);
+        }
+    }
+    const double cut = (to - (from + dx)).norm();
+    if (cut > 0.0) x = start + (to - from);
     box_.wrap(x);
     particles_.position[i] = x;
     particles_.velocity[i] += dv;
@@ -186,6 +218,7 @@ void System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
     if (listValid_ &&
         (i >= ref.size() || (x - ref[i]).squaredNorm() > 0.25 * listSkin_ * listSkin_))
         listValid_ = false;
+    return cut;
 }
 
 template <int Dim>

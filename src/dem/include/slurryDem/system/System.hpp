@@ -98,8 +98,13 @@ public:
     // A correction between advances (the coupling's implicit pressure
     // force): x += dx, v += dv. The neighbour list stays (the next advance
     // measures the displacement from the list's reference positions); the
-    // forces are evaluated again at the next advance.
-    void displace(std::size_t i, const Vector& dx, const Vector& dv);
+    // forces are evaluated again at the next advance. The displacement
+    // respects the walls: its part that would take the particle deeper
+    // into a wall than it is now (or into one it does not touch) is cut
+    // where the surfaces touch, as the wall's contact would hold it; the
+    // walls checked are the particle's listed wall pairs, or every wall
+    // for a displacement beyond half the skin. Returns the length cut.
+    double displace(std::size_t i, const Vector& dx, const Vector& dv);
 
     // ---- fluid coupling ------------------------------------------------
     // Fluid force on particle i held over the next advance:
