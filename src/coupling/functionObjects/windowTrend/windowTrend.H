@@ -20,15 +20,20 @@ Description
     window is their geometric sum d2 q/(1 - q) (Aitken's extrapolation).
     The quantity is steady when
       - the last two means agree within tol (|d2| <= tol max(|m2|, |m3|)),
-      - and, with projectDrift, the drift is not still growing or constant
-        (q < 1) and its continuation is within tol too, or the last
-        difference has the other sign (the means fluctuate about a level).
+      - and, with projectDrift, the drift's continuation is within tol too:
+        d2 q/(1 - q) while the differences shrink (0 < q < 1), 2 d2 (the
+        same difference over two more windows) when they do not (q >= 1),
+        none when the last difference has the other sign (the means
+        fluctuate about a level).
     With projectDrift a third window is needed before anything is steady.
-    The projected level m3 + d2 q/(1 - q) is returned for the report.
+    The projected level m3 + (the continuation) is returned for the report.
 
     Noise: when the window means only fluctuate, q is a ratio of two random
-    differences; |q| >= 1 with the same sign (one case in four) postpones
-    the verdict by a window, and the projection stays small otherwise.
+    differences: with the same sign and |q| >= 1 (one case in four) the
+    last difference must be within half the tolerance, and with q just
+    below 1 the projection is large and postpones the verdict by a window.
+    Choose windows long enough that the noise of their means is well
+    below the tolerance.
 
 SourceFiles
     (header only)
@@ -76,8 +81,10 @@ inline windowTrendResult windowTrend
     // The difference changed sign: fluctuations about a level
     if (d1*d2 <= 0) return {true, m3};
     const scalar q = d2/d1;
-    if (q >= 1) return {false, m3};
-    const scalar toCome = d2*q/(1 - q);
+    // A drift that does not shrink: continued as it is over two more
+    // windows (noise about a level passes when the last difference is
+    // within half the tolerance; a steady drift of that size does not)
+    const scalar toCome = q >= 1 ? 2*d2 : d2*q/(1 - q);
     return {mag(toCome) <= tol*scale, m3 + toCome};
 }
 
