@@ -261,8 +261,8 @@ set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short tutoria
 # Where methods fail (issue 9): each provocation finishes finite or stops
 # with a clear message; never runs on with NaN
 foreach(row lubricationGapToZero cellsSmallerThanGrains largeFluidStep
-        explicitLargeFluidStep hertzStepAboveCritical demStepAboveCritical
-        veryHighPressure)
+        largeFluidStepImplicitPressure explicitLargeFluidStep hertzStepAboveCritical
+        demStepAboveCritical veryHighPressure)
     slurry_case_test(stability_${row} stability/run ${row})
 endforeach()
 
