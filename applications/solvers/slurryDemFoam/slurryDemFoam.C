@@ -35,6 +35,7 @@ Description
 #include "slurryTime.H"
 #include "caseLock.H"
 #include "postProcessingGuard.H"
+#include "parallelLaunch.H"
 
 #include <malloc.h>
 
@@ -47,6 +48,10 @@ int main(int argc, char *argv[])
     // the 4 mm channel on a 2-core VM (tests/benchmarks/profile). Keep up
     // to 256 MiB of freed heap for reuse instead; results are unchanged.
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+
+    // mpirun's process count against -parallel and the decomposition, while
+    // every process can still stop on its own (before MPI starts)
+    slurry::checkParallelLaunch(argc, argv);
 
     argList::addNote
     (
