@@ -71,6 +71,7 @@ int main(int argc, char *argv[])
     const slurry::caseLock lock(runTime);
     #include "checkDecomposed.H"
     #include "createMesh.H"
+    #include "checkProcessorMeshes.H"
     #include "checkPimple.H"
     #include "createControl.H"
     #include "createTimeControls.H"
