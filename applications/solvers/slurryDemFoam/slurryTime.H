@@ -29,6 +29,8 @@ Description
 #include "Time.H"
 #include "FIFOStack.H"
 #include "IFstream.H"
+#include "OStringStream.H"
+#include "HashSet.H"
 #include "argList.H"
 #include "checkedDict.H"
 
@@ -84,6 +86,98 @@ class slurryTime
         c.number("maxDeltaT", GREAT, {0, GREAT, true, false}, "the largest fluid time step, s (adjustTimeStep)");
     }
 
+    //- Parallel, startFrom latestTime (or firstTime): every processor
+    //  directory's own latest (first) time is where it starts. A run
+    //  killed before every processor wrote its last time leaves them
+    //  unequal, which OpenFOAM's Time refuses naming no remedy
+    static void checkStartTimes(const dictionary& dict, const argList& args)
+    {
+        if (!Pstream::parRun()) return;
+        const word startFrom(dict.getOrDefault<word>("startFrom", "latestTime"));
+        if (startFrom != "latestTime" && startFrom != "firstTime") return;
+        const bool latest = startFrom == "latestTime";
+        // Each processor's times (firstTime skips constant, as Time does)
+        List<List<instant>> times(Pstream::nProcs());
+        {
+            const instantList all(findTimes(args.path(), "constant"));
+            const label skip = !latest && all.size() > 1 && all[0].name() == "constant" ? 1 : 0;
+            times[Pstream::myProcNo()] = SubList<instant>(all, all.size() - skip, skip);
+        }
+        Pstream::gatherList(times);
+        Pstream::scatterList(times);
+        auto startOf = [&](label proci)
+        {
+            const List<instant>& l = times[proci];
+            return l.empty() ? word("none") : (latest ? l.last() : l.first()).name();
+        };
+        bool same = true;
+        forAll(times, proci) same = same && startOf(proci) == startOf(0);
+        if (same) return;
+
+        // The times every processor has: the one to start from
+        wordHashSet common;
+        for (const instant& i : times[0])
+        {
+            if (i.name() != "constant") common.insert(i.name());
+        }
+        forAll(times, proci)
+        {
+            wordHashSet these;
+            for (const instant& i : times[proci]) these.insert(i.name());
+            common &= these;
+        }
+        word restart;
+        scalar restartValue = latest ? -GREAT : GREAT;
+        for (const instant& i : times[0])
+        {
+            if (!common.found(i.name())) continue;
+            if (latest ? i.value() > restartValue : i.value() < restartValue)
+            {
+                restart = i.name();
+                restartValue = i.value();
+            }
+        }
+        string each, later;
+        wordHashSet caseTimes;
+        forAll(times, proci)
+        {
+            each += (proci ? ", processor" : "processor") + Foam::name(proci) + " " + startOf(proci);
+            for (const instant& i : times[proci])
+            {
+                if (restart.empty() || i.value() <= restartValue || common.found(i.name())) continue;
+                later += (later.empty() ? "processor" : " processor") + Foam::name(proci) + "/" + i.name();
+                caseTimes.insert(i.name());
+            }
+        }
+        for (const word& t : caseTimes.sortedToc())
+        {
+            if (isDir(args.globalPath()/t)) later += " " + args.globalPath()/t;
+        }
+        string remedy;
+        if (restart.empty())
+        {
+            remedy = "No time is in every processor directory: decompose again (decomposePar"
+                " -force; after a parallel run, reconstructPar first)";
+        }
+        else if (latest)
+        {
+            remedy = "Remove the later time directories (" + later + ") to restart from "
+                + restart + ", the latest time every processor has, or set startFrom"
+                " startTime; startTime " + restart + "; in " + dict.name();
+        }
+        else
+        {
+            remedy = "Set startFrom startTime; startTime " + restart + "; in " + dict.name()
+                + " (the first time every processor has)";
+        }
+        FatalIOErrorInFunction(dict)
+            << "startFrom " << startFrom << " in " << dict.name() << ", but the processor"
+            << " directories' " << (latest ? "latest" : "first") << " times differ ("
+            << each.c_str() << "): a parallel run stopped (killed) before every processor"
+            << " wrote its last time, or the processor directories come from different"
+            << " runs." << nl << "    " << remedy.c_str() << exit(FatalIOError);
+    }
+
     static const word& checkFirst(const word& ctrlDictName, const argList& args)
     {
         const fileName file(args.rootPath()/args.globalCaseName()/"system"/ctrlDictName);
@@ -93,6 +187,7 @@ class slurryTime
             dictionary dict(is);
             dict.name() = file;
             checkIntervals(dict);
+            checkStartTimes(dict, args);
         }
         return ctrlDictName;
     }
