@@ -88,7 +88,50 @@ void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
     for (const word f : {"p", "U", "porosity", "particleDragCoeff", "particleForceExplicit"})
     {
         const fileName field(runTime.timePath()/f);
-        if (!isFile(field)) continue;
+        if (!isFile(field))
+        {
+            if (f != "p" && f != "U") continue;
+            // The fluid's own fields: OpenFOAM stopped with "cannot find
+            // file", the time directory incomplete (a processor's, after a
+            // kill) or not decomposed (decomposePar of a parallel run's
+            // output, whose case time directory holds the particles only)
+            const word time(runTime.timeName());
+            string decomposed;
+            if (Pstream::parRun())
+            {
+                decomposed = isFile(runTime.globalPath()/time/f)
+                    ? "    The case's own " + time + " has it: decompose again (decomposePar -force)." + nl
+                    : "    If the processor directories were decomposed after a parallel run,"
+                      " reconstructPar -time " + time + " first (that run's case directory "
+                      + time + " holds only its particles), then decomposePar -force." + nl;
+                // A later time of a parallel run (particles, no fields in
+                // the case) lost by decomposing again without reconstructPar
+                word later;
+                for (const instant& t : Time::findTimes(runTime.globalPath(), runTime.constant()))
+                {
+                    const fileName d(runTime.globalPath()/t.name());
+                    if (t.value() > runTime.value() && isFile(d/"particles") && !isFile(d/f))
+                    {
+                        later = t.name();
+                    }
+                }
+                if (later.size())
+                {
+                    decomposed += "    To restart from " + later + " (its particles are in the"
+                        " case, its fluid fields are not): the processor directories that"
+                        " held them are needed; decomposing again needs reconstructPar -time "
+                        + later + " before decomposePar -force -time " + later + "." + nl;
+                }
+            }
+            FatalErrorInFunction
+                << "the start time " << time << " has no field file " << field << ": the "
+                << (Pstream::parRun() ? "processor's " : "") << "time directory is incomplete."
+                << nl << decomposed.c_str()
+                << (previousCompleteTime(runTime).empty()
+                    ? string(decomposed.empty() ? "    Restore it." : "")
+                    : restartHint(runTime)).c_str()
+                << exit(FatalError);
+        }
         const bool threw = FatalError.throwExceptions();
         const bool threwIO = FatalIOError.throwExceptions();
         string problem;
