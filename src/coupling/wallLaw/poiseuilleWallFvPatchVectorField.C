@@ -88,14 +88,29 @@ Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
 
 Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
 (
-    const poiseuilleWallFvPatchVectorField&,
+    const poiseuilleWallFvPatchVectorField& ptf,
     const fvPatch& p,
     const DimensionedField<vector, volMesh>& iF,
-    const fvPatchFieldMapper&
+    const fvPatchFieldMapper& mapper
 )
 :
-    poiseuilleWallFvPatchVectorField(p, iF)
-{}
+    fixedValueFvPatchVectorField(p, iF, Zero)
+{
+    // decomposePar maps the field to each processor's part of the patch in
+    // a serial run: the opposite wall may be in another processor's part,
+    // which it does not see. The width, a property of the face, maps with
+    // the face. Any other mapping (reconstructPar's has no addressing)
+    // measures it again on the new patch
+    const labelUList& addr = mapper.direct() ? mapper.directAddressing() : labelUList::null();
+    if (notNull(addr) && addr.size() == p.size() && !mapper.hasUnmapped())
+    {
+        width_ = scalarField(ptf.width_, addr);
+    }
+    else
+    {
+        setWidth();
+    }
+}
 
 
 Foam::slurry::poiseuilleWallFvPatchVectorField::poiseuilleWallFvPatchVectorField
