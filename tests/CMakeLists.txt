@@ -244,6 +244,12 @@ slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
 # a fast representative subset, 0 bad
 slurry_case_test(redTeam_subset redTeam/run
     "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU)$")
+# The red team of the parallel inputs (tests/cases/redTeam/parallelInputs,
+# mpirun -np 2 on the segment decomposed in two): the launch against
+# -parallel and the decomposition, stale processor meshes, one rank's bad
+# mesh or field, the particles, restarts with processors out of step, a
+# rank killed mid-run (every process ends, the case restarts); 0 bad
+slurry_case_test(redTeam_parallel redTeam/parallel)
 # One solver per case folder, no stale lock after a kill
 slurry_case_test(caseLock_secondSolverRefused caseLock/run)
 # ... with purgeWrite 1: the old time removed only after the new one is complete
