@@ -29,8 +29,14 @@ Description
     are kept. A run that ends normally keeps everything (a short run may
     end before its first sample was due: that header is its result).
 
-    Serial runs only: a parallel run stops through MPI_Abort, which runs no
-    exit handler.
+    Parallel runs: the master writes the result files and holds the guard.
+    A stop in a function object's constructor passes std::exit on every
+    processor (the handler runs); a stop elsewhere goes through MPI_Abort
+    on the processor that stopped, which runs no exit handler, and mpirun
+    ends the others with SIGTERM (then SIGKILL): the master's SIGTERM
+    handler cleans up as at exit, then ends the process as SIGTERM would.
+    (Not async-signal-safe; the process is ending, and mpirun's SIGKILL
+    follows should the handler not return.)
 
     Plain C++ (std::filesystem) in the handler: OpenFOAM's objects may be
     half torn down at exit.
@@ -42,6 +48,7 @@ Description
 
 #include "Time.H"
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +108,13 @@ class postProcessingGuard
         return false;
     }
 
+    static void onTerminate(int sig)
+    {
+        atExit();
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+    }
+
     static void atExit()
     {
         state& s = guard();
@@ -137,7 +151,7 @@ public:
     //- Before the function objects are built: the files there now stay
     explicit postProcessingGuard(const Time& runTime)
     {
-        if (Pstream::parRun()) return;
+        if (!Pstream::master()) return;
         state& s = guard();
         s.root = std::filesystem::path(runTime.globalPath()/"postProcessing");
         s.before.clear();
@@ -145,6 +159,11 @@ public:
         if (std::filesystem::exists(s.root)) s.before.insert(s.root.string());
         static const bool registered = (std::atexit(atExit) == 0);
         s.armed = registered;
+        if (Pstream::parRun())
+        {
+            static const bool terminate = (std::signal(SIGTERM, onTerminate) != SIG_ERR);
+            (void)terminate;
+        }
     }
 
     //- The run ended normally: keep every file
