@@ -706,11 +706,12 @@ void Foam::slurry::demCloudImpl<Dim>::distributeAtStart()
     }
     Pstream::listCombineGather(owner, minEqOp<label>());
     Pstream::listCombineScatter(owner);
-    label nOutside = 0;
+    label nOutside = 0, firstOutside = -1;
     for (label i = 0; i < n; ++i)
     {
         if (owner[i] == labelMax)
         {
+            if (firstOutside < 0) firstOutside = i;
             if (nOutside++ < 5)
             {
                 SeriousErrorInFunction
@@ -727,8 +728,12 @@ void Foam::slurry::demCloudImpl<Dim>::distributeAtStart()
     if (nOutside)
     {
         FatalErrorInFunction
-            << nOutside << " of " << n << " particles of " << mesh_.time().timeName()
-            << "/particles are outside the mesh (no processor's cells hold them)"
+            << nOutside << " of " << n << " particles of "
+            << mesh_.time().globalPath()/mesh_.time().timeName()/"particles"
+            << " are outside the mesh (no processor's cells hold them), the first particle id "
+            << system_->ids()[firstOutside] << " at " << toFoamPoint(system_->positions()[firstOutside])
+            << "." << nl << "    Move or remove them, or seed again (seedParticles); the mesh"
+            << " is the processor directories' (decomposePar -force after blockMesh)"
             << exit(FatalError);
     }
     system_->handOverParticles(others);

@@ -222,7 +222,9 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     if (nOutside)
     {
         FatalIOErrorInFunction(file)
-            << nOutside << " of " << n << " particles are outside the mesh" << exit(FatalIOError);
+            << nOutside << " of " << n << " particles are outside the mesh (the ids and"
+            << " positions above)." << nl << "    Move or remove them, or seed again"
+            << " (seedParticles)" << exit(FatalIOError);
     }
 
     // Waiting for re-injection
