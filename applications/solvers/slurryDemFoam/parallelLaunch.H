@@ -219,6 +219,23 @@ inline void checkParallelLaunch(int argc, char* argv[])
             " hold its fluid fields)"
         );
     }
+    // Each processor's mesh where processor0 has one (OpenFOAM: "Cannot
+    // find file points" with no remedy)
+    const fileName mesh0(caseDir/"processor0"/"constant"/"polyMesh");
+    for (label proci = 1; proci < size && isDir(mesh0); ++proci)
+    {
+        const fileName meshDir(caseDir/("processor" + Foam::name(proci))/"constant"/"polyMesh");
+        if (!isDir(meshDir))
+        {
+            launch::stop
+            (
+                rank,
+                "the case " + caseDir + " has no processor mesh " + meshDir + " beside "
+              + mesh0 + ": the decomposition is incomplete.\n    Decompose again:"
+                " decomposePar -force (after a parallel run, reconstructPar first)"
+            );
+        }
+    }
 }
 
 } // End namespace slurry

@@ -168,7 +168,7 @@ class slurryTime
         else
         {
             remedy = "Set startFrom startTime; startTime " + restart + "; in " + dict.name()
-                + " (the first time every processor has)";
+                + " (valid: a time every processor has; " + restart + " is the first)";
         }
         FatalIOErrorInFunction(dict)
             << "startFrom " << startFrom << " in " << dict.name() << ", but the processor"
