@@ -34,7 +34,8 @@ Description
     processor (the handler runs); a stop elsewhere goes through MPI_Abort
     on the processor that stopped, which runs no exit handler, and mpirun
     ends the others with SIGTERM (then SIGKILL): the master's SIGTERM
-    handler cleans up as at exit, then ends the process as SIGTERM would.
+    handler cleans up as at exit, then ends the process as SIGTERM would
+    (unless OpenFOAM's stopAtWriteNowSignal holds SIGTERM).
     (Not async-signal-safe; the process is ending, and mpirun's SIGKILL
     follows should the handler not return.)
 
@@ -159,7 +160,9 @@ public:
         if (std::filesystem::exists(s.root)) s.before.insert(s.root.string());
         static const bool registered = (std::atexit(atExit) == 0);
         s.armed = registered;
-        if (Pstream::parRun())
+        // (not in place of a handler of OpenFOAM's: stopAtWriteNowSignal 15)
+        struct sigaction current;
+        if (Pstream::parRun() && ::sigaction(SIGTERM, nullptr, &current) == 0 && current.sa_handler == SIG_DFL)
         {
             static const bool terminate = (std::signal(SIGTERM, onTerminate) != SIG_ERR);
             (void)terminate;
