@@ -37,7 +37,9 @@ Description
     handler cleans up as at exit, then ends the process as SIGTERM would
     (unless OpenFOAM's stopAtWriteNowSignal holds SIGTERM).
     (Not async-signal-safe; the process is ending, and mpirun's SIGKILL
-    follows should the handler not return.)
+    follows should the handler not return.) A stop raised on the master
+    alone through MPI_Abort runs neither: the demCloud's runaway check is
+    therefore decided by all processors together, all ending by std::exit.
 
     Plain C++ (std::filesystem) in the handler: OpenFOAM's objects may be
     half torn down at exit.

@@ -679,32 +679,74 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
 ) const
 {
     const auto& ids = system_->ids();
-    for (std::size_t i = 0; i < system_->size(); ++i)
+    label bad = -1;
+    for (std::size_t i = 0; i < system_->size() && bad < 0; ++i)
     {
         const point x = toFoamPoint(system_->positions()[i]);
         const vector v = toFoam(system_->velocities()[i]);
-        if (finiteVector(x) && !runaway(v)) continue;
-        const label c = cellOfId_[ids[i]];
-        FatalErrorInFunction
-            << "particle id " << ids[i] << " at position " << x << " has velocity " << v
-            << ": not finite or faster than " << runawaySpeed << " m/s, at time "
-            << mesh_.time().timeName() << " " << when << "; last located in cell " << c;
-        if (c >= 0) FatalError << " (centre " << mesh_.C()[c] << ", fluid velocity " << fields_.U[c] << ")";
-        if (injected)
-        {
-            // Checked before the substeps that follow: the grain came in so
-            FatalError
-                << "." << nl << "    The particle boundary model put it there: check the"
-                << " velocity of particleBoundaryModel " << boundary_->type() << " ("
-                << boundary_->type() << "Coeffs in constant/couplingProperties; valid: finite,"
-                << " at most " << runawaySpeed << " m/s)" << exit(FatalError);
-        }
-        FatalError
-            << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
-            << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
-            << " the driving pressure"
-            << coupling_->divergenceHint() << exit(FatalError);
+        if (!finiteVector(x) || runaway(v)) bad = label(i);
     }
+    // Parallel: the stop decided by all processors together (one
+    // reduction, every call is at the same point on all of them), so that
+    // all end through std::exit, the master printing the message of the
+    // first processor holding such a particle: an MPI_Abort of the master
+    // runs no exit handler, and postProcessingGuard's is one
+    const bool par = Pstream::parRun();
+    if (par ? !returnReduce(bad >= 0, orOp<bool>()) : bad < 0) return;
+    // (serial: the error's own exit, or the caller's exceptions)
+    const bool threw = FatalError.throwExceptions(true);
+    if (!par) FatalError.throwExceptions(threw);
+    string message;
+    try
+    {
+        if (bad >= 0)
+        {
+            const std::size_t i = std::size_t(bad);
+            const point x = toFoamPoint(system_->positions()[i]);
+            const vector v = toFoam(system_->velocities()[i]);
+            const label c = cellOfId_[ids[i]];
+            FatalErrorInFunction
+                << "particle id " << ids[i] << " at position " << x << " has velocity " << v
+                << ": not finite or faster than " << runawaySpeed << " m/s, at time "
+                << mesh_.time().timeName() << " " << when << "; last located in cell " << c;
+            if (c >= 0) FatalError << " (centre " << mesh_.C()[c] << ", fluid velocity " << fields_.U[c] << ")";
+            if (injected)
+            {
+                // Checked before the substeps that follow: the grain came in so
+                FatalError
+                    << "." << nl << "    The particle boundary model put it there: check the"
+                    << " velocity of particleBoundaryModel " << boundary_->type() << " ("
+                    << boundary_->type() << "Coeffs in constant/couplingProperties; valid: finite,"
+                    << " at most " << runawaySpeed << " m/s)" << exit(FatalError);
+            }
+            FatalError
+                << "." << nl << "    The run is diverging: reduce deltaT (system/controlDict) or raise"
+                << " nSubsteps (constant/couplingProperties), check the contact stiffness and"
+                << " the driving pressure"
+                << coupling_->divergenceHint() << exit(FatalError);
+        }
+    }
+    catch (const Foam::error& e)
+    {
+        if (!par) throw;
+        OStringStream os;
+        os << e;
+        message = os.str();
+    }
+    FatalError.throwExceptions(threw);
+    List<string> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = message;
+    Pstream::gatherList(all);
+    if (Pstream::master())
+    {
+        for (const string& m : all)
+        {
+            if (m.empty()) continue;
+            Perr<< nl << m.c_str() << nl << "\nFOAM parallel run exiting\n" << endl;
+            break;
+        }
+    }
+    std::exit(1);
 }
 
 
