@@ -30,11 +30,13 @@ Description
 #include "fvOptions.H"
 #include "demCloud.H"
 #include "wallFvPatch.H"
+#include "processorPolyPatch.H"
 #include "checkedDict.H"
 #include "checkTurbulenceProperties.H"
 #include "slurryTime.H"
 #include "caseLock.H"
 #include "postProcessingGuard.H"
+#include "parallelLaunch.H"
 
 #include <malloc.h>
 
@@ -47,6 +49,10 @@ int main(int argc, char *argv[])
     // the 4 mm channel on a 2-core VM (tests/benchmarks/profile). Keep up
     // to 256 MiB of freed heap for reuse instead; results are unchanged.
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+
+    // mpirun's process count against -parallel and the decomposition, while
+    // every process can still stop on its own (before MPI starts)
+    slurry::checkParallelLaunch(argc, argv);
 
     argList::addNote
     (
@@ -66,6 +72,8 @@ int main(int argc, char *argv[])
     const slurry::caseLock lock(runTime);
     #include "checkDecomposed.H"
     #include "createMesh.H"
+    #include "checkProcessorMeshes.H"
+    #include "checkProcessorFields.H"
     #include "checkPimple.H"
     #include "createControl.H"
     #include "createTimeControls.H"
