@@ -87,7 +87,9 @@ def main():
     if feedLines:
         print("feed model, last step: " + feedLines[-1][len("DEM feed: "):])
     ok = unbalanced == 0 and counts and inside == start_count + fed - left
-    print("counts: %d steps checked, %d unbalanced; at the end %d inside = %d at the start + %d fed - %d left: %s"
+    # one check a step, two with the implicit pressure force (after the
+    # substeps and after its correction)
+    print("counts: %d checks (one or two a step), %d unbalanced; at the end %d inside = %d at the start + %d fed - %d left: %s"
           % (len(counts), unbalanced, inside, start_count, fed, left, "exact" if ok else "NOT BALANCED"))
     return 0 if ok and fed > 0 else 1
 
