@@ -105,7 +105,7 @@ if (Pstream::parRun())
 
     const fileName caseTime(runTime.globalPath()/runTime.timeName());
     string differs;
-    for (const word& f : readDir(runTime.timePath(), fileName::FILE))
+    for (const fileName& f : readDir(runTime.timePath(), fileName::FILE))
     {
         const fileName procFile(runTime.timePath()/f);
         const fileName caseFile(caseTime/f);
