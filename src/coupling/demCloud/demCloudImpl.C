@@ -96,6 +96,7 @@ void spinFromFoam(const Foam::vector& w, slurry::dem::Vec3& s) { s = slurry::dem
 
 #include "demCloudRestart.C"
 #include "demCloudGeometry.C"
+#include "demCloudDomainExchange.C"
 #include "demCloudParallel.C"
 #include "demCloudStartup.C"
 #include "demCloudIO.C"

@@ -146,7 +146,7 @@ class demCloudImpl
 
     mutable vtk::seriesWriter series_;
 
-    // Parallel runs (demCloudParallel.C)
+    // Parallel runs (demCloudParallel.C; the exchange in demCloudDomainExchange.C)
 
         //- The DEM's DomainExchange over Pstream: migration of particles
         //  between processors, ghost copies near processor boundaries

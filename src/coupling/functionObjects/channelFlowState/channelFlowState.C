@@ -365,16 +365,15 @@ Foam::functionObjects::channelFlowState::classify() const
     if (n < 2) return undecided;
     const scalar a = windows_[n - 2], b = windows_[n - 1];
     if (mag(b) <= packVelocity_) return stopped;
-    const bool steady = slurry::windowTrend
+    const slurry::windowTrendResult trend = slurry::windowTrend
     (
         n >= 3 ? windows_[n - 3] : 0, n >= 3, a, b, steadyTolerance_, projectDrift_
-    ).steady;
+    );
     const bool quiet = packs_.empty() && !frontStalled_
         && lastEvent_ < windowStart_ - 2*averagingWindow_;
     // Two close windows and nothing else yet: the drift needs a third
-    const bool close = mag(a - b) <= steadyTolerance_*max(mag(a), mag(b));
-    if (quiet && close && projectDrift_ && n < 3) return undecided;
-    return steady && quiet ? flowing : intermittent;
+    if (quiet && trend.close && projectDrift_ && n < 3) return undecided;
+    return trend.steady && quiet ? flowing : intermittent;
 }
 
 

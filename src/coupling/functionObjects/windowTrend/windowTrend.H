@@ -54,6 +54,8 @@ struct windowTrendResult
 {
     //- The steady-state verdict
     bool steady;
+    //- The last two means within tol (the two-window test alone)
+    bool close;
     //- The level the drift projects to (the last mean without a drift or
     //  without projectDrift; meaningful when steady)
     scalar projected;
@@ -73,19 +75,19 @@ inline windowTrendResult windowTrend
 {
     const scalar scale = max(mag(m2), mag(m3));
     const scalar d2 = m3 - m2;
-    if (mag(d2) > tol*scale) return {false, m3};
+    if (mag(d2) > tol*scale) return {false, false, m3};
     // Identical means (a quantity at rest, or nothing to measure)
-    if (!projectDrift || d2 == 0) return {true, m3};
-    if (!haveM1) return {false, m3};
+    if (!projectDrift || d2 == 0) return {true, true, m3};
+    if (!haveM1) return {false, true, m3};
     const scalar d1 = m2 - m1;
     // The difference changed sign: fluctuations about a level
-    if (d1*d2 <= 0) return {true, m3};
+    if (d1*d2 <= 0) return {true, true, m3};
     const scalar q = d2/d1;
     // A drift that does not shrink: continued as it is over two more
     // windows (noise about a level passes when the last difference is
     // within half the tolerance; a steady drift of that size does not)
     const scalar toCome = q >= 1 ? 2*d2 : d2*q/(1 - q);
-    return {mag(toCome) <= tol*scale, m3 + toCome};
+    return {mag(toCome) <= tol*scale, true, m3 + toCome};
 }
 
 } // End namespace slurry

@@ -195,7 +195,7 @@ double System<Dim>::displace(std::size_t i, const Vector& dx, const Vector& dv)
     if (!walls.empty()) {
         const bool far = dx.squaredNorm() > 0.25 * listSkin_ * listSkin_;
         const auto& owner = neighbours_.wallParticle;
-        if (far || !listValid_ || neighbours_.wallIndex.size() != owner.size()) {
+        if (far || !listValid_) {
             for (const Wall<Dim>& w : walls) holdAt(w);
         } else {
             // The particle's pairs, grouped by particle in index order
