@@ -78,6 +78,10 @@ slurry_case_test(settling_cells_as_small_as_particle settling/run -n 50 -t 0)
 # Throughflow: exact particle counts every step, outflow removed or recycled
 slurry_case_test(throughflow_outflow_removed    throughflow/run -r false)
 slurry_case_test(throughflow_outflow_recycled   throughflow/run -r true)
+# no water through the walls where the sand presses on them (UEqn.H)
+slurry_case_test(wallFlux_periodic_implicit    wallFlux/run -k periodic -p implicit)
+slurry_case_test(wallFlux_periodic_explicit    wallFlux/run -k periodic -p explicit)
+slurry_case_test(wallFlux_open_implicit        wallFlux/run -k open -p implicit)
 
 # particleBoundaryModel feed (tests/cases/feed/run documents each): the fed
 # volume is cv x the inflow within 2 %; no grain placed on another or a

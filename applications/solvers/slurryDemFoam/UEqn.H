@@ -51,6 +51,20 @@ surfaceScalarField phiForces
     fvc::flux(rAU*particleForceExplicit/rho)
   + Dp*((drivingPressureGradient/rho) & mesh.Sf())
 );
+// No force flux through a boundary whose velocity is fixed (the walls, a
+// velocity inlet): constrainHbyA fixes HbyA there, and with the pressure
+// zeroGradient the flux of the grains' force would carry water through
+// the wall (before this: 13 % of the main job's outflow in and out of the
+// walls where the sand presses on them). With fixedFluxPressure the
+// pressure gradient there is then zero as well.
+forAll(U.boundaryField(), patchi)
+{
+    const fvPatchVectorField& Ub = U.boundaryField()[patchi];
+    if (!Ub.coupled() && !Ub.assignable())
+    {
+        phiForces.boundaryFieldRef()[patchi] = Zero;
+    }
+}
 
 if (pimple.momentumPredictor())
 {
