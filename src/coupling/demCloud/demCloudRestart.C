@@ -49,6 +49,40 @@ Foam::string restartHint(const Foam::Time& runTime)
         " set startFrom startTime; startTime " + prev + "; in system/controlDict.";
 }
 
+// Why a dictionary file of the start time does not parse ("" if it does):
+// its FoamFile header (which sets the stream's format: binary fields
+// parse), its entries, and for a field its internalField and boundaryField
+Foam::string unreadable(const Foam::fileName& file, const Foam::Time& runTime, const bool field)
+{
+    const bool threw = Foam::FatalError.throwExceptions();
+    const bool threwIO = Foam::FatalIOError.throwExceptions();
+    Foam::string problem;
+    try
+    {
+        Foam::IFstream is(file);
+        Foam::IOobject io(file.name(), runTime.timeName(), runTime);
+        if (!io.readHeader(is))
+        {
+            problem = "it has no FoamFile header";
+        }
+        else
+        {
+            const Foam::dictionary d(is);
+            if (field && (!d.found("internalField") || !d.found("boundaryField")))
+            {
+                problem = "it has no internalField or no boundaryField";
+            }
+        }
+    }
+    catch (const Foam::error& e)
+    {
+        problem = e.message();
+    }
+    Foam::FatalError.throwExceptions(threw);
+    Foam::FatalIOError.throwExceptions(threwIO);
+    return problem;
+}
+
 } // End anonymous namespace
 
 
@@ -132,39 +166,36 @@ void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
                     : restartHint(runTime)).c_str()
                 << exit(FatalError);
         }
-        const bool threw = FatalError.throwExceptions();
-        const bool threwIO = FatalIOError.throwExceptions();
-        string problem;
-        try
-        {
-            IFstream is(field);
-            IOobject io(f, runTime.timeName(), runTime);
-            // (the header sets the stream's format: binary fields parse)
-            if (!io.readHeader(is))
-            {
-                problem = "it has no FoamFile header";
-            }
-            else
-            {
-                const dictionary d(is);
-                if (!d.found("internalField") || !d.found("boundaryField"))
-                {
-                    problem = "it has no internalField or no boundaryField";
-                }
-            }
-        }
-        catch (const Foam::error& e)
-        {
-            problem = e.message();
-        }
-        FatalError.throwExceptions(threw);
-        FatalIOError.throwExceptions(threwIO);
+        const string problem(unreadable(field, runTime, true));
         if (problem.size())
         {
             FatalErrorInFunction
                 << "cannot read the field file " << field << " of the start time "
                 << runTime.timeName() << ":" << nl << "    " << problem.c_str() << nl
                 << "    the file is truncated or corrupt." << nl
+                << (previousCompleteTime(runTime).empty()
+                    ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
+                << exit(FatalError);
+        }
+    }
+
+    // The time's own state (uniform/time: the time index and step;
+    // uniform/functionObjects/functionObjectProperties: the function
+    // objects' state), written by OpenFOAM among the time's other objects,
+    // possibly after the particles file: a kill while writing them left
+    // a complete-looking time whose restart stopped in OpenFOAM's reader
+    for (const fileName rel : {"uniform/time", "uniform/functionObjects/functionObjectProperties"})
+    {
+        const fileName file(runTime.timePath()/rel);
+        if (!isFile(file)) continue;
+        const string problem(unreadable(file, runTime, false));
+        if (problem.size())
+        {
+            FatalErrorInFunction
+                << "cannot read " << file << " of the start time " << runTime.timeName()
+                << ":" << nl << "    " << problem.c_str() << nl
+                << "    the file is truncated or corrupt: the time directory is incomplete"
+                << " (a run stopped while writing it)." << nl
                 << (previousCompleteTime(runTime).empty()
                     ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
                 << exit(FatalError);
