@@ -52,15 +52,20 @@ surfaceScalarField phiForces
   + Dp*((drivingPressureGradient/rho) & mesh.Sf())
 );
 // No force flux through a boundary whose velocity is fixed (the walls, a
-// velocity inlet): constrainHbyA fixes HbyA there, and with the pressure
-// zeroGradient the flux of the grains' force would carry water through
-// the wall (before this: 13 % of the main job's outflow in and out of the
-// walls where the sand presses on them). With fixedFluxPressure the
-// pressure gradient there is then zero as well.
+// velocity inlet): constrainHbyA fixes HbyA there (on the same patches:
+// U not assignable, p not fixedFluxExtrapolatedPressure), and with the
+// pressure zeroGradient the flux of the grains' force would carry water
+// through the wall (before this: 13 % of the main job's outflow in and out
+// of the walls where the sand presses on them). With fixedFluxPressure
+// the pressure gradient there is then zero as well.
 forAll(U.boundaryField(), patchi)
 {
     const fvPatchVectorField& Ub = U.boundaryField()[patchi];
-    if (!Ub.coupled() && !Ub.assignable())
+    if
+    (
+        !Ub.coupled() && !Ub.assignable()
+     && !isA<fixedFluxExtrapolatedPressureFvPatchScalarField>(p.boundaryField()[patchi])
+    )
     {
         phiForces.boundaryFieldRef()[patchi] = Zero;
     }

@@ -60,6 +60,9 @@ Description
             }
         }
         FatalError.throwExceptions(threw);
+        // every process waits for the master's message to be out: mpirun
+        // ends the job when the first of them exits
+        if (par) returnReduce(true, andOp<bool>());
         std::exit(1);
     }
 }

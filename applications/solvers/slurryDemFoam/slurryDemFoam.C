@@ -30,6 +30,7 @@ Description
 #include "fvOptions.H"
 #include "demCloud.H"
 #include "wallFvPatch.H"
+#include "fixedFluxExtrapolatedPressureFvPatchScalarField.H"
 #include "processorPolyPatch.H"
 #include "checkedDict.H"
 #include "checkTurbulenceProperties.H"

@@ -179,12 +179,13 @@ void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
         }
     }
 
-    // The time's own state (uniform/time: the time index and step;
-    // uniform/functionObjects/functionObjectProperties: the function
-    // objects' state), written by OpenFOAM among the time's other objects,
-    // possibly after the particles file: a kill while writing them left
-    // a complete-looking time whose restart stopped in OpenFOAM's reader
-    for (const fileName rel : {"uniform/time", "uniform/functionObjects/functionObjectProperties"})
+    // The function objects' state (uniform/functionObjects/
+    // functionObjectProperties), written by OpenFOAM's function objects at
+    // the next step's execute(), after the particles file: a kill while
+    // writing it left a complete-looking time whose restart stopped in
+    // OpenFOAM's reader. (uniform/time is written first of all and read by
+    // Time itself before this check.)
+    for (const fileName rel : {"uniform/functionObjects/functionObjectProperties"})
     {
         const fileName file(runTime.timePath()/rel);
         if (!isFile(file)) continue;

@@ -746,6 +746,9 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
             break;
         }
     }
+    // every process waits for the master's message to be out: mpirun ends
+    // the job when the first of them exits
+    if (par) returnReduce(true, andOp<bool>());
     std::exit(1);
 }
 
