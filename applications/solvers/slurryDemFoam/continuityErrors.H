@@ -32,37 +32,24 @@ Description
      && sumLocalContErr > maxContinuityError
     )
     {
-        // The error is reduced: every processor stops here. In parallel all
-        // end through std::exit, the master printing the message (an
-        // MPI_Abort runs no exit handler, and postProcessingGuard's is one)
-        const bool par = Pstream::parRun();
-        const bool threw = FatalError.throwExceptions(par);
-        try
-        {
-            FatalErrorInFunction
-                << "time step continuity error (sum local) " << sumLocalContErr
-                << " at time " << runTime.timeName() << " s exceeds maxContinuityError "
-                << maxContinuityError << " (PIMPLE in system/fvSolution, valid (0, 1]):"
-                << " the fluid's volume balance is lost at deltaT " << runTime.deltaTValue()
-                << " s with pressureCoupling " << (implicitPressure ? "implicit" : "explicit")
-                << " (constant/couplingProperties)." << nl
-                << "    To go on, reduce deltaT (system/controlDict) towards the grains' drag"
-                << " response time, raise nCorrectors (system/fvSolution)"
-                << (implicitPressure ? ", or set pressureCoupling explicit" : "")
-                << exit(FatalError);
-        }
-        catch (const Foam::error& e)
-        {
-            if (!par) throw;
-            if (Pstream::master())
+        // The error is reduced: every processor stops here (parallelStop.H)
+        slurry::stopTogether
+        (
+            true,
+            [&]()
             {
-                Perr<< nl << e << nl << "\nFOAM parallel run exiting\n" << endl;
+                FatalErrorIn("main(int, char**)")
+                    << "time step continuity error (sum local) " << sumLocalContErr
+                    << " at time " << runTime.timeName() << " s exceeds maxContinuityError "
+                    << maxContinuityError << " (PIMPLE in system/fvSolution, valid (0, 1]):"
+                    << " the fluid's volume balance is lost at deltaT " << runTime.deltaTValue()
+                    << " s with pressureCoupling " << (implicitPressure ? "implicit" : "explicit")
+                    << " (constant/couplingProperties)." << nl
+                    << "    To go on, reduce deltaT (system/controlDict) towards the grains' drag"
+                    << " response time, raise nCorrectors (system/fvSolution)"
+                    << (implicitPressure ? ", or set pressureCoupling explicit" : "")
+                    << exit(FatalError);
             }
-        }
-        FatalError.throwExceptions(threw);
-        // every process waits for the master's message to be out: mpirun
-        // ends the job when the first of them exits
-        if (par) returnReduce(true, andOp<bool>());
-        std::exit(1);
+        );
     }
 }

@@ -185,22 +185,19 @@ void Foam::slurry::demCloud::checkStartFields(const Time& runTime)
     // writing it left a complete-looking time whose restart stopped in
     // OpenFOAM's reader. (uniform/time is written first of all and read by
     // Time itself before this check.)
-    for (const fileName rel : {"uniform/functionObjects/functionObjectProperties"})
+    const fileName file(runTime.timePath()/"uniform/functionObjects/functionObjectProperties");
+    if (!isFile(file)) return;
+    const string problem(unreadable(file, runTime, false));
+    if (problem.size())
     {
-        const fileName file(runTime.timePath()/rel);
-        if (!isFile(file)) continue;
-        const string problem(unreadable(file, runTime, false));
-        if (problem.size())
-        {
-            FatalErrorInFunction
-                << "cannot read " << file << " of the start time " << runTime.timeName()
-                << ":" << nl << "    " << problem.c_str() << nl
-                << "    the file is truncated or corrupt: the time directory is incomplete"
-                << " (a run stopped while writing it)." << nl
-                << (previousCompleteTime(runTime).empty()
-                    ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
-                << exit(FatalError);
-        }
+        FatalErrorInFunction
+            << "cannot read " << file << " of the start time " << runTime.timeName()
+            << ":" << nl << "    " << problem.c_str() << nl
+            << "    the file is truncated or corrupt: the time directory is incomplete"
+            << " (a run stopped while writing it)." << nl
+            << (previousCompleteTime(runTime).empty()
+                ? string("    Fix or restore it.") : restartHint(runTime)).c_str()
+            << exit(FatalError);
     }
 }
 

@@ -687,25 +687,21 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
         if (!finiteVector(x) || runaway(v)) bad = label(i);
     }
     // Parallel: the stop decided by all processors together (one
-    // reduction, every call is at the same point on all of them), so that
-    // all end through std::exit, the master printing the message of the
-    // first processor holding such a particle: an MPI_Abort of the master
-    // runs no exit handler, and postProcessingGuard's is one
-    const bool par = Pstream::parRun();
-    if (par ? !returnReduce(bad >= 0, orOp<bool>()) : bad < 0) return;
-    // (serial: the error's own exit, or the caller's exceptions)
-    const bool threw = FatalError.throwExceptions(true);
-    if (!par) FatalError.throwExceptions(threw);
-    string message;
-    try
-    {
-        if (bad >= 0)
+    // reduction, every call is at the same point on all of them), the
+    // master printing the message of the first processor holding such a
+    // particle (parallelStop.H)
+    if (Pstream::parRun() ? !returnReduce(bad >= 0, orOp<bool>()) : bad < 0) return;
+    const char* function = FUNCTION_NAME;
+    stopTogether
+    (
+        bad >= 0,
+        [&]()
         {
             const std::size_t i = std::size_t(bad);
             const point x = toFoamPoint(system_->positions()[i]);
             const vector v = toFoam(system_->velocities()[i]);
             const label c = cellOfId_[ids[i]];
-            FatalErrorInFunction
+            FatalErrorIn(function)
                 << "particle id " << ids[i] << " at position " << x << " has velocity " << v
                 << ": not finite or faster than " << runawaySpeed << " m/s, at time "
                 << mesh_.time().timeName() << " " << when << "; last located in cell " << c;
@@ -725,31 +721,7 @@ void Foam::slurry::demCloudImpl<Dim>::checkParticleStates
                 << " the driving pressure"
                 << coupling_->divergenceHint() << exit(FatalError);
         }
-    }
-    catch (const Foam::error& e)
-    {
-        if (!par) throw;
-        OStringStream os;
-        os << e;
-        message = os.str();
-    }
-    FatalError.throwExceptions(threw);
-    List<string> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = message;
-    Pstream::gatherList(all);
-    if (Pstream::master())
-    {
-        for (const string& m : all)
-        {
-            if (m.empty()) continue;
-            Perr<< nl << m.c_str() << nl << "\nFOAM parallel run exiting\n" << endl;
-            break;
-        }
-    }
-    // every process waits for the master's message to be out: mpirun ends
-    // the job when the first of them exits
-    if (par) returnReduce(true, andOp<bool>());
-    std::exit(1);
+    );
 }
 
 
