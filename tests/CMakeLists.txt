@@ -246,9 +246,9 @@ endforeach()
 # A run killed while writing: last complete time readable and restartable
 slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
 # The red team (tests/cases/redTeam/inputs, all: tests/cases/redTeam/run -j 2):
-# a fast representative subset, 0 bad
+# a fast representative subset, 0 bad and 0 poor
 slurry_case_test(redTeam_subset redTeam/run
-    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU)$")
+    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU|nuHuge|UInitialHuge|seedTimeNaN|restartStaleParticles|pimpleTypo|ddtSteadyState|functionObjectTypeTypo|deltaTBeyondEnd|timeFormatFixed|feedThroughCyclic)$")
 # The red team of the parallel inputs (tests/cases/redTeam/parallelInputs,
 # mpirun -np 2 on the segment decomposed in two): the launch against
 # -parallel and the decomposition, stale processor meshes, one rank's bad

@@ -79,6 +79,67 @@ volVectorField U
     mesh
 );
 
+// The start fields' dimensions and values, before any equation uses them:
+// a wrong dimension set aborted in the first equation with a stack trace,
+// and a velocity of 1e160 m/s overflowed in the drag
+{
+    const auto checkDims = [](const regIOobject& f, const dimensionSet& dims, const dimensionSet& got, const char* what)
+    {
+        if (got != dims)
+        {
+            FatalErrorInFunction
+                << "field " << f.objectPath() << " has dimensions " << got << "; " << what
+                << " needs " << dims << ": fix its dimensions entry" << exit(FatalError);
+        }
+    };
+    checkDims(p, dimPressure/dimDensity, p.dimensions(), "the kinematic pressure p (m2/s2)");
+    checkDims(U, dimVelocity, U.dimensions(), "the velocity U (m/s)");
+    const scalar maxSpeed = 1e4;   // m/s, the bound on the particles' and the feed's velocity
+    const auto checkU = [&](const vectorField& values, const word& where)
+    {
+        forAll(values, i)
+        {
+            const vector& v = values[i];
+            // (components first: mag of 1e160 overflows, and OpenFOAM traps that)
+            bool ok = true;
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                ok = ok && std::isfinite(v[d]) && std::abs(v[d]) <= maxSpeed;
+            }
+            if (!ok || mag(v) > maxSpeed)
+            {
+                FatalErrorInFunction
+                    << "field " << U.objectPath() << ": " << where << " has the velocity " << v
+                    << " (value " << i << "): valid finite with |U| <= " << maxSpeed << " m/s"
+                    << exit(FatalError);
+            }
+        }
+    };
+    checkU(U.primitiveField(), "internalField");
+    forAll(U.boundaryField(), patchi)
+    {
+        checkU(U.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());
+    }
+    const auto checkP = [&](const scalarField& values, const word& where)
+    {
+        forAll(values, i)
+        {
+            if (!std::isfinite(values[i]) || std::abs(values[i]) > 1e12)
+            {
+                FatalErrorInFunction
+                    << "field " << p.objectPath() << ": " << where << " has the kinematic pressure "
+                    << values[i] << " m2/s2 (value " << i << "): valid finite with |p| <= 1e12"
+                    << exit(FatalError);
+            }
+        }
+    };
+    checkP(p.primitiveField(), "internalField");
+    forAll(p.boundaryField(), patchi)
+    {
+        checkP(p.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());
+    }
+}
+
 #include "createPhi.H"
 
 label pRefCell = 0;
@@ -100,14 +161,48 @@ mesh.setFluxRequired(p.name());
         {
             // nu 1e-6; or nu [0 2 -1 0 0 0 0] 1e-6;: the value is the last token
             const ITstream& ts = e->stream();
+            OStringStream found;
+            forAll(ts, i) found << (i ? " " : "") << ts[i];
             if (!ts.size() || !ts[ts.size() - 1].isNumber() || !std::isfinite(ts[ts.size() - 1].number()))
             {
-                OStringStream found;
-                forAll(ts, i) found << (i ? " " : "") << ts[i];
                 FatalIOErrorInFunction(tp)
                     << "keyword nu = " << found.str().c_str() << " in " << tpFile
-                    << " is not a finite number; valid (0, inf) (kinematic viscosity, m2/s),"
+                    << " is not a finite number; valid (0, 1] (kinematic viscosity, m2/s),"
                     << " e.g. nu 1e-6; or nu [0 2 -1 0 0 0 0] 1e-6;" << exit(FatalIOError);
+            }
+            const scalar nuValue = ts[ts.size() - 1].number();
+            if (!(nuValue > 0 && nuValue <= 1))
+            {
+                FatalIOErrorInFunction(tp)
+                    << "keyword nu = " << nuValue << " in " << tpFile << " is out of range;"
+                    << " valid (0, 1] (kinematic viscosity, m2/s: water 1e-6, glycerol 1.2e-3)"
+                    << exit(FatalIOError);
+            }
+            // nu [dims] value: the dimensions of a kinematic viscosity (a
+            // wrong set aborted later in an equation with a stack trace)
+            if (ts.size() > 1)
+            {
+                ITstream dims("nu", tokenList(ts.begin(), ts.end() - 1));
+                bool ok = false;
+                const bool threw = FatalError.throwExceptions();
+                const bool threwIO = FatalIOError.throwExceptions();
+                try
+                {
+                    dimensionSet ds(dimless);
+                    dims >> ds;
+                    ok = (ds == dimViscosity);
+                }
+                catch (const Foam::error&) {}
+                FatalError.throwExceptions(threw);
+                FatalIOError.throwExceptions(threwIO);
+                if (!ok)
+                {
+                    FatalIOErrorInFunction(tp)
+                        << "keyword nu = " << found.str().c_str() << " in " << tpFile
+                        << ": the dimensions are not those of a kinematic viscosity; valid"
+                        << " nu [0 2 -1 0 0 0 0] " << nuValue << "; or nu " << nuValue << ";"
+                        << exit(FatalIOError);
+                }
             }
         }
     }

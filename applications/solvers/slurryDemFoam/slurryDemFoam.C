@@ -66,6 +66,17 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    // OpenFOAM's -dry-run builds a simplified mesh, not the case's: the
+    // grains cannot be located in it (the 2D check blamed the mesh)
+    if (args.found("dry-run") || args.found("dry-run-write"))
+    {
+        FatalErrorInFunction
+            << "option -" << (args.found("dry-run") ? "dry-run" : "dry-run-write")
+            << " is not supported by slurryDemFoam: OpenFOAM's dry run replaces the mesh"
+            << " by a simplified one, in which the particles cannot be located." << nl
+            << "    To check a case, run checkMesh, then a short run (use endTime a few"
+            << " deltaT after the start time in system/controlDict)" << exit(FatalError);
+    }
 
     Info<< "Create time\n" << endl;
     // purgeWrite after the particles are written; time controls checked
@@ -93,8 +104,15 @@ int main(int argc, char *argv[])
     // The time index of the last particles write
     label particlesWritten = -1;
 
+    bool functionObjectsChecked = false;
     while (runTime.run())
     {
+        if (!functionObjectsChecked)
+        {
+            // built by the run() above
+            #include "checkFunctionObjects.H"
+            functionObjectsChecked = true;
+        }
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setDeltaT.H"

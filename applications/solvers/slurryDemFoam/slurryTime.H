@@ -218,6 +218,18 @@ class slurryTime
         const scalar step = adjust
             ? controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
             : controlDict().get<scalar>("deltaT");
+        // A step more than twice the time to endTime makes no step at all
+        // (Time::run() stops when less than half a step is left): the run
+        // would print End having done nothing
+        if (toEnd && !adjust && end > startTime_ && step >= 2*(end - startTime_))
+        {
+            FatalIOErrorInFunction(controlDict())
+                << "keyword deltaT = " << step << " in " << controlDict().name()
+                << " is at least twice the time from the start time " << startTime_
+                << " to endTime " << end << ": the run would make no fluid step." << nl
+                << "    Valid deltaT < 2 (endTime - start) = " << 2*(end - startTime_)
+                << " s (the tutorials use 1.2e-4 s), or a later endTime" << exit(FatalIOError);
+        }
         const scalar nSteps = (end - startTime_)/step;
         if (toEnd && nSteps > maxSteps)
         {

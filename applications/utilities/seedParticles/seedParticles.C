@@ -83,15 +83,25 @@ scalarList drawDiameters
 (
     const diameterDistribution& diameters,
     const scalar targetVolume,
+    const label maxParticles,
+    const dictionary& seedDict,
     Random& rnd
 )
 {
+    // Before any work: the count the concentration asks for, at most (all
+    // grains the smallest diameter). 9e7 grains took minutes to place
+    // before the run could say anything, and the solver needs about 230
+    // bytes and a few microseconds per grain and substep
     const scalar expected = targetVolume/sphereVolume(diameters.minDiameter());
-    if (expected > 1e8)
+    if (expected > maxParticles)
     {
-        FatalErrorInFunction
-            << "up to " << expected << " particles requested: more than 1e8"
-            << exit(FatalError);
+        FatalIOErrorInFunction(seedDict)
+            << "concentration and diameter in " << seedDict.name() << " ask for up to "
+            << expected << " particles (region volume " << targetVolume << " m3 of solid, the"
+            << " smallest diameter " << diameters.minDiameter() << " m): more than maxParticles "
+            << maxParticles << "." << nl << "    Lower the concentration or the region, raise"
+            << " the diameter, or raise maxParticles (an integer in [1, 1e9], default 1e7) to"
+            << " confirm a run that large" << exit(FatalIOError);
     }
 
     DynamicList<scalar> drawn;
@@ -139,7 +149,21 @@ int main(int argc, char *argv[])
 
     if (args.found("time"))
     {
-        runTime.setTime(args.get<scalar>("time"), 0);
+        // (a word or nan stopped in OpenFOAM's reader with a floating-point
+        // exception; -1 and 1e300 wrote a directory no run starts from)
+        // (parsed here: OpenFOAM's readDouble compares a nan and traps)
+        const std::string given(args["time"]);
+        const bool numeric = !given.empty() && given.find_first_not_of("0123456789.eE+-") == std::string::npos;
+        char* end = nullptr;
+        const double t = numeric ? std::strtod(given.c_str(), &end) : 0;
+        if (!numeric || !end || *end != '\0' || !std::isfinite(t) || t < 0 || t > 1e12)
+        {
+            FatalErrorInFunction
+                << "option -time " << given.c_str() << ": valid a finite time >= 0 and <= 1e12"
+                << " s, the directory the particles are written to (default startTime of "
+                << runTime.controlDict().name() << ")" << exit(FatalError);
+        }
+        runTime.setTime(t, 0);
     }
 
     const IOdictionary seedDict
@@ -189,6 +213,10 @@ int main(int argc, char *argv[])
     (
         "maxAttempts", 1000000, 1, 100000000, "failed attempts for one particle"
     );
+    const label maxParticles = sd.integer
+    (
+        "maxParticles", 10000000, 1, 1000000000, "the most particles a seeding may ask for"
+    );
     sd.allow("region");  // read by seedingDomain
     sd.checkUnknown();
 
@@ -207,7 +235,7 @@ int main(int argc, char *argv[])
     // Sizes
 
     Random rnd(seed);
-    const scalarList d = drawDiameters(diameters, cv*domain.regionVolume(), rnd);
+    const scalarList d = drawDiameters(diameters, cv*domain.regionVolume(), maxParticles, seedDict, rnd);
     const label n = d.size();
 
     scalar solidVolume = 0;

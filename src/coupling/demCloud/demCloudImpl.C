@@ -665,20 +665,50 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     }
     catch (const dem::UnstableTimeStep& e)
     {
+        // (in floating point: a viscosity or density far from sand in
+        // water asks for more substeps than a label holds)
+        const scalar needed = std::ceil(dt/e.criticalStep());
+        const scalar maxSubsteps = 1e7;
         FatalErrorInFunction
             << "DEM substep " << e.requestedStep() << " s (deltaT " << dt << " / nSubsteps "
             << nSubsteps_ << ") exceeds the critical step " << e.criticalStep() << " s of the "
-            << e.mechanism().c_str() << "." << nl << "    Raise nSubsteps in constant/couplingProperties to at least "
-            << label(std::ceil(dt/e.criticalStep())) << " or reduce deltaT in system/controlDict";
+            << e.mechanism().c_str() << "." << nl;
+        if (needed <= maxSubsteps)
+        {
+            FatalError
+                << "    Raise nSubsteps in constant/couplingProperties to at least "
+                << label(needed) << " (valid [1, 1e7]) or reduce deltaT in system/controlDict";
+        }
+        else
+        {
+            FatalError
+                << "    It would take " << needed << " substeps per fluid step, more than"
+                << " nSubsteps' valid maximum 1e7 (constant/couplingProperties): reduce deltaT in"
+                << " system/controlDict to at most " << maxSubsteps*e.criticalStep() << " s,"
+                << " or check what sets that step: the particle density ("
+                << density_ << " kg/m3, constant/demProperties), the fluid's nu and rho"
+                << " (constant/transportProperties) and the contact stiffness, against sand"
+                << " (2650 kg/m3) in water (nu 1e-6 m2/s, rho 1000 kg/m3)";
+        }
         if (e.mechanism().find("lubrication") != std::string::npos)
         {
             // The squeeze-film step grows in proportion to h_min
             const scalar rr = system_->config().contact.roughnessRatio;
-            FatalError
-                << ";" << nl << "    or raise roughnessRatio (now " << rr << ", h_min as a fraction"
-                << " of the radius; contact subdictionary of constant/demProperties, valid (0, 1])"
-                << " to at least " << rr*e.requestedStep()/e.criticalStep()
-                << ", or switch lubrication off there";
+            const scalar rrNeeded = rr*e.requestedStep()/e.criticalStep();
+            if (rrNeeded <= 1)
+            {
+                FatalError
+                    << ";" << nl << "    or raise roughnessRatio (now " << rr << ", h_min as a fraction"
+                    << " of the radius; contact subdictionary of constant/demProperties, valid (0, 1])"
+                    << " to at least " << rrNeeded << ", or switch lubrication off there";
+            }
+            else
+            {
+                FatalError
+                    << ";" << nl << "    roughnessRatio (now " << rr << ", contact subdictionary of"
+                    << " constant/demProperties) would have to be " << rrNeeded << ", beyond its"
+                    << " valid range (0, 1]: switch lubrication off there, or fix the cause above";
+            }
         }
         FatalError << "." << exit(FatalError);
     }

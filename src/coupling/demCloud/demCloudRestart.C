@@ -91,7 +91,38 @@ Foam::string unreadable(const Foam::fileName& file, const Foam::Time& runTime, c
 void Foam::slurry::demCloud::checkStartTime(const Time& runTime)
 {
     // (parallel: the undecomposed <case>/<time>/particles)
-    const fileName file(runTime.globalPath()/runTime.timeName()/"particles");
+    const fileName timeDir(runTime.globalPath()/runTime.timeName());
+    if (!isDir(timeDir))
+    {
+        // timeFormat fixed or scientific names the time 0 "0.000000":
+        // OpenFOAM finds the fluid fields by the time's value, the grains'
+        // files are read and written by the time's name
+        for (const instant& t : Time::findTimes(runTime.globalPath(), runTime.constant()))
+        {
+            if (t.name() != runTime.constant() && t.equal(runTime.value()) && t.name() != runTime.timeName())
+            {
+                FatalErrorInFunction
+                    << "the start time " << runTime.value() << " is named " << runTime.timeName()
+                    << " by timeFormat " << runTime.controlDict().getOrDefault<word>("timeFormat", "general")
+                    << " and timePrecision (" << runTime.controlDict().name() << "), but its"
+                    << " directory is " << runTime.globalPath()/t.name() << ": slurryDemFoam"
+                    << " reads and writes the particles under the name the time format gives." << nl
+                    << "    Rename " << t.name() << " to " << runTime.timeName()
+                    << ", or set timeFormat general (the default)" << exit(FatalError);
+            }
+        }
+    }
+    const fileName file(timeDir/"particles");
+    if (isFile(file, false) && isFile(file + ".gz", false))
+    {
+        FatalErrorInFunction
+            << "the start time " << runTime.timeName() << " has both " << file << " and "
+            << file << ".gz: one of them is stale (left from another run or a copy), and"
+            << " which one is read is not the user's choice." << nl
+            << "    Remove the one that does not belong to time " << runTime.timeName()
+            << " (writeCompression in " << runTime.controlDict().name() << " says which"
+            << " the solver writes)" << exit(FatalError);
+    }
     if (isFile(file))
     {
         checkStartFields(runTime);

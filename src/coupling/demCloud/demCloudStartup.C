@@ -347,6 +347,21 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
             }
             state.forcesValid = pf.onOff("forcesValid", false, "the forces belong to the positions");
             state.time = pf.requiredNumber("demTime", {0, GREAT, false, false}, "DEM time, s");
+            // The grains' clock is the fluid's: a particles file copied
+            // from another time (or another run) would restart the grains
+            // of that time under these fields, in silence
+            const scalar t = mesh_.time().value();
+            const scalar tol = 0.5*mesh_.time().deltaTValue() + 1e-6*mag(t);
+            if (!frozen_ && mag(state.time - t) > tol)
+            {
+                FatalIOErrorInFunction(file)
+                    << "keyword demTime = " << state.time << " in " << path << " is not the"
+                    << " time " << t << " of its directory (within " << tol << " s): the"
+                    << " file belongs to another time or another run." << nl
+                    << "    Put back the particles written at " << mesh_.time().timeName()
+                    << ", or start from the time the file belongs to; a file without demTime"
+                    << " (seedParticles') starts the grains afresh" << exit(FatalIOError);
+            }
             state.contacts = records;
             system_->importState(state);
         }
@@ -365,13 +380,13 @@ void Foam::slurry::demCloudImpl<Dim>::checkGravity(const uniformDimensionedVecto
     if (!finiteVector(v) || cmptMax(cmptMag(v)) > 1e3)
     {
         FatalErrorInFunction
-            << "gravity g = " << v << " in " << g.objectPath() << " is out of range: valid"
+            << "gravity: keyword value = " << v << " in " << g.objectPath() << " is out of range: valid"
             << " finite components, each within 1000 m/s2" << exit(FatalError);
     }
     if (Dim == 2 && v.z() != 0)
     {
         FatalErrorInFunction
-            << "gravity g = " << v << " in " << g.objectPath() << " has a component "
+            << "gravity: keyword value = " << v << " in " << g.objectPath() << " has a component "
             << v.z() << " m/s2 along z, the empty direction of this 2D mesh: the grains"
             << " move in the x-y plane only and that component would be dropped." << nl
             << "    Give g in the plane of the mesh (e.g. (0 -9.81 0)), or use a 3D mesh"

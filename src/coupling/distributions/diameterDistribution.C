@@ -29,6 +29,10 @@ Foam::seeding::diameterDistribution::diameterDistribution
 {
     slurry::checkedDict c(dict);
     const slurry::validRange positive{0, 0.1, true, false};
+    // The diameters slurryDemFoam accepts (particle radius in [1e-6, 0.1]
+    // m; the feed and seedParticles draw from here): a file seeded below
+    // was refused by the solver only
+    const slurry::validRange diameterRange{2e-6, 0.1, false, false};
     const wordList types(typeNames.sortedToc());
     if (!c.found("type"))
     {
@@ -42,22 +46,22 @@ Foam::seeding::diameterDistribution::diameterDistribution
     {
         case distributionType::fixed:
         {
-            mean_ = c.requiredNumber("value", positive, "diameter, m");
+            mean_ = c.requiredNumber("value", diameterRange, "diameter, m");
             min_ = max_ = mean_;
             break;
         }
         case distributionType::uniform:
         {
-            min_ = c.requiredNumber("min", positive, "smallest diameter, m");
+            min_ = c.requiredNumber("min", diameterRange, "smallest diameter, m");
             max_ = c.requiredNumber("max", {min_, 0.1, false, false}, "largest diameter, m");
             mean_ = 0.5*(min_ + max_);
             break;
         }
         case distributionType::normal:
         {
-            mean_ = c.requiredNumber("mean", positive, "mean diameter, m");
+            mean_ = c.requiredNumber("mean", diameterRange, "mean diameter, m");
             sigma_ = c.requiredNumber("sigma", positive, "standard deviation, m");
-            min_ = c.requiredNumber("min", {0, mean_, true, false}, "smallest diameter, m");
+            min_ = c.requiredNumber("min", {2e-6, mean_, false, false}, "smallest diameter, m");
             max_ = c.requiredNumber("max", {mean_, 0.1, false, false}, "largest diameter, m");
             if (max_ - min_ < 1e-3*sigma_)
             {

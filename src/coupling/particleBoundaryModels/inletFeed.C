@@ -108,6 +108,19 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
         }
     }
     inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
+    // Through a cyclic (or other coupled) patch no grain ever leaves: a
+    // feed there adds grains to a periodic channel without end
+    if (mesh_.boundaryMesh()[inletPatch_].coupled())
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[inletPatch_];
+        FatalIOErrorInFunction(coeffs)
+            << "keyword inletPatch = " << pp.name() << " in " << coeffs.name() << " is a patch"
+            << " of type " << pp.type() << ": a periodic channel has no inlet, and a feed there"
+            << " would add grains that never leave." << nl << "    Valid for feed, an open"
+            << " inlet patch (a channel with an outlet); in a periodic channel use"
+            << " particleBoundaryModel recycle (or remove) and seed the grains with seedParticles"
+            << exit(FatalIOError);
+    }
     checkInflow(coeffs, "inletPatch", inletPatch_);
     concentration_ = readRequiredScalar(coeffs, "concentration", 0, 0.6, true, false,
         "volumetric concentration of the incoming slurry; 2D: sphere volume over slab volume");
@@ -176,6 +189,17 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
         nextDiameter_ = diameter_.sample(rnd);
     }
 
+    // A feed that starts at or after endTime feeds nothing in this run
+    // (legal: a later restart may go on), said once
+    if (mesh_.time().controlDict().getOrDefault<word>("stopAt", "endTime") == "endTime"
+     && startTime_ >= mesh_.time().endTime().value())
+    {
+        WarningInFunction
+            << "keyword startTime = " << startTime_ << " in " << coeffs.name() << " is at or after"
+            << " endTime " << mesh_.time().endTime().value() << " (" << mesh_.time().controlDict().name()
+            << "): this run feeds no sand; valid startTime in [0, endTime) for a feed within it"
+            << endl;
+    }
     Info<< "particleBoundaryModel feed: cv " << concentration_ << " of the incoming slurry"
         << " (sphere volume over " << (mesh_.nSolutionD() == 2 ? "slab" : "mixture")
         << " volume) through patch " << mesh_.boundaryMesh()[inletPatch_].name()
