@@ -116,6 +116,25 @@ volVectorField U
         }
     };
     checkU(U.primitiveField(), "internalField");
+    // 2D: the fluid moves in the mesh's plane (a component along the
+    // empty direction entered the first step's drag)
+    if (mesh.nSolutionD() == 2)
+    {
+        const Vector<label>& solD = mesh.solutionD();
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] >= 0) continue;
+            const scalar largest = gMax(mag(U.primitiveField().component(d))());
+            if (largest > 0)
+            {
+                FatalErrorInFunction
+                    << "field " << U.objectPath() << ": internalField has a velocity component"
+                    << " up to " << largest << " m/s along " << vector::componentNames[d]
+                    << ", the empty direction of this 2D mesh: the flow is in the mesh's plane."
+                    << nl << "    Give U with that component 0" << exit(FatalError);
+            }
+        }
+    }
     forAll(U.boundaryField(), patchi)
     {
         checkU(U.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());

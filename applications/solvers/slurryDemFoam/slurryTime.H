@@ -75,6 +75,8 @@ class slurryTime
         c.integer("purgeWrite", 0, 0, labelMax, "complete times kept; 0 keeps all");
         // (0 wrote the fields with one digit: a restart read other values)
         c.integer("writePrecision", 6, 1, 30, "significant digits of the written fields");
+        // (100 made time directories of 60 digits)
+        c.integer("timePrecision", 6, 0, 30, "significant digits of the time directories' names");
         c.number("deltaT", 1, {0, GREAT, true, false}, "the fluid time step, s");
         // (a word stopped in OpenFOAM's reader naming no range)
         c.number("startTime", 0, {-GREAT, GREAT, false, false}, "s");
