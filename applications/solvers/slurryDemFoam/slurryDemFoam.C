@@ -39,11 +39,16 @@ Description
 #include "caseLock.H"
 #include "postProcessingGuard.H"
 #include "parallelLaunch.H"
+#include "safeStderr.H"
 
 #include <malloc.h>
 
 int main(int argc, char *argv[])
 {
+    // A fatal message that cannot be written (the log on a full disk) must
+    // end the run with its exit code, not in OpenFOAM's error recursion
+    slurry::safeStderr();
+
     // Every fluid step frees and allocates again the same temporary
     // fields. By default glibc hands the top of the heap back to the kernel
     // whenever more than 128 KiB is free there, and each hand-back (brk)

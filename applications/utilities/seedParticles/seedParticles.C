@@ -48,6 +48,7 @@ Usage
 #include "seedingDomain.H"
 #include "overlapGrid.H"
 #include "particleFile.H"
+#include "safeStderr.H"
 #include "mathematicalConstants.H"
 
 #include <algorithm>
@@ -128,6 +129,9 @@ scalarList drawDiameters
 
 int main(int argc, char *argv[])
 {
+    // (a full disk under the log ended in a segmentation fault)
+    slurry::safeStderr();
+
     argList::addNote
     (
         "Seed a region of the mesh with non-overlapping random particles at a"
