@@ -493,8 +493,13 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     frozen_ = cd.onOff("frozenParticles", false);
     cd.choice("dragCoupling", "semiImplicit", momentumCoupling::modelNames());
     coupling_ = momentumCoupling::New(couplingDict_, mesh_);
-    implicitPressure_ = cd.choice("pressureCoupling", "explicit", {"explicit", "implicit"}) == "implicit";
-    pressureTheta_ = cd.number("pressureImplicitness", 1, {0, 1, false, false}, "theta, the share of the end-of-step pressure in the grains' force");
+    // The default is implicit with theta 0.75, the cheapest scheme within
+    // 2 % of the converged sand velocity on the full channel and the
+    // segment (tests/benchmarks/pareto: explicit is 11.5 % fast at the
+    // tutorials' step); explicit for grains held fixed, which nothing moves
+    implicitPressure_ =
+        cd.choice("pressureCoupling", frozen_ ? "explicit" : "implicit", {"explicit", "implicit"}) == "implicit";
+    pressureTheta_ = cd.number("pressureImplicitness", 0.75, {0, 1, false, false}, "theta, the share of the end-of-step pressure in the grains' force");
     // theta of an explicit force, or an implicit one on grains held fixed
     // (their mobility is 0), would be ignored in silence
     if (!implicitPressure_ && cd.found("pressureImplicitness"))
@@ -502,7 +507,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
         FatalIOErrorInFunction(couplingDict_)
             << "keyword pressureImplicitness = " << pressureTheta_ << " in "
             << couplingDict_.objectPath() << " applies to pressureCoupling implicit only;"
-            << " pressureCoupling is explicit (the default): valid, pressureCoupling"
+            << " pressureCoupling is explicit: valid, pressureCoupling"
             << " implicit with pressureImplicitness in [0, 1], or no pressureImplicitness"
             << exit(FatalIOError);
     }
