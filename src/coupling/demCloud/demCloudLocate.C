@@ -44,20 +44,38 @@ Foam::label Foam::slurry::demCloudImpl<Dim>::locate(const point& x, label seed) 
     // convex cell with planar faces, strictly inside every face plane is
     // inside the cell, which the search's tetrahedra would find too (at a
     // dozen times the cost)
-    if (seed >= 0 && convexCell_[seed])
+    const auto insideConvex = [this](const point& p, const label c)
     {
+        if (!convexCell_[c]) return false;
         const vectorField& Sf = mesh_.faceAreas();
         const vectorField& Cf = mesh_.faceCentres();
         const labelList& own = mesh_.faceOwner();
-        bool inside = true;
-        for (const label f : mesh_.cells()[seed])
+        for (const label f : mesh_.cells()[c])
         {
-            inside = inside && ((x - Cf[f]) & (own[f] == seed ? Sf[f] : -Sf[f])) < 0;
+            if (((p - Cf[f]) & (own[f] == c ? Sf[f] : -Sf[f])) >= 0) return false;
         }
-        if (inside) return seed;
+        return true;
+    };
+    if (seed >= 0 && insideConvex(x, seed)) return seed;
+    if (seed < 0)
+    {
+        // No seed (start-up, a re-injection): the cell of the nearest
+        // centre, or one of its neighbours, holds most points; the octree
+        // of cells tests each candidate by its tetrahedra (about 1.8e5
+        // instructions a grain on the 4 mm channel, a fifth of a short
+        // run's start-up)
+        const label nearest = search_.findNearestCell(x, -1, true);
+        if (nearest >= 0)
+        {
+            if (insideConvex(x, nearest)) return nearest;
+            for (const label c : mesh_.cellCells()[nearest])
+            {
+                if (insideConvex(x, c)) return c;
+            }
+        }
+        // the octree, not a linear search over all cells
+        return search_.findCell(x, -1, true);
     }
-    // No seed: the octree, not a linear search over all cells
-    if (seed < 0) return search_.findCell(x, -1, true);
     label c = search_.findCell(x, seed, false);
     if (c < 0) c = search_.findCell(x, -1, true);
     return c;
