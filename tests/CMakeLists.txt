@@ -260,6 +260,8 @@ slurry_case_test(caseLock_secondSolverRefused caseLock/run)
 # A full disk under the log ends a run with exit 1, not OpenFOAM's error
 # recursion (exit 139), and leaves no header-only result file
 slurry_case_test(fullDisk_exitCode fullDisk/run)
+# A blank in the case path stops before OpenFOAM drops it, naming the way out
+slurry_case_test(casePath_blankRefused casePath/run)
 # ... with purgeWrite 1: the old time removed only after the new one is complete
 slurry_case_test(killWhileWriting_purgeWrite killWhileWriting/run -n 3 -p 1)
 

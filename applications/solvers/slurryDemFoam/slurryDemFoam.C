@@ -40,6 +40,7 @@ Description
 #include "postProcessingGuard.H"
 #include "parallelLaunch.H"
 #include "safeStderr.H"
+#include "casePath.H"
 
 #include <malloc.h>
 
@@ -48,6 +49,8 @@ int main(int argc, char *argv[])
     // A fatal message that cannot be written (the log on a full disk) must
     // end the run with its exit code, not in OpenFOAM's error recursion
     slurry::safeStderr();
+    // a blank or a quote in the case path, said before OpenFOAM fails on it
+    slurry::checkCasePath(argc, argv, "slurryDemFoam");
 
     // Every fluid step frees and allocates again the same temporary
     // fields. By default glibc hands the top of the heap back to the kernel

@@ -49,6 +49,7 @@ Usage
 #include "overlapGrid.H"
 #include "particleFile.H"
 #include "safeStderr.H"
+#include "casePath.H"
 #include "mathematicalConstants.H"
 
 #include <algorithm>
@@ -131,6 +132,8 @@ int main(int argc, char *argv[])
 {
     // (a full disk under the log ended in a segmentation fault)
     slurry::safeStderr();
+    // a blank or a quote in the case path, said before OpenFOAM fails on it
+    slurry::checkCasePath(argc, argv, "seedParticles");
 
     argList::addNote
     (
