@@ -149,11 +149,12 @@ slurry_case_test(fixedBed_conservation_diffusion fixedBed/run -m diffusion -t 0)
 slurry_case_test(restart_continues_exactly      restart/run -t 1e-12)
 
 # Hindered settling (periodic box, cv 0.03/0.06/0.12): Richardson-Zaki
-# exponent within 15% of Garside & Al-Dibouni
+# exponent within 15% of Garside & Al-Dibouni, with the default pressure
+# force (implicit, theta 0.75: the grains moved by the pressure of the
+# step's end)
 slurry_case_test(hinderedSettling_richardsonZaki hinderedSettling/run -t 15)
-# The same with the grains moved by the pressure of the step's end
-# (pressureCoupling implicit): a steady state, so the same exponent
-slurry_case_test(hinderedSettling_implicitPressure hinderedSettling/run -t 15 -e "pressureCoupling implicit")
+# The same with the explicit force: a steady state, so the same exponent
+slurry_case_test(hinderedSettling_explicitPressure hinderedSettling/run -t 15 -e "pressureCoupling explicit")
 # The coarse-grained exchange (diffusion over 3 grain diameters with
 # smoothExchange, tests/benchmarks/meshConvergence) keeps the tolerances on
 # the meshes of 2, 4, 8 (fixed bed) cells across the 4 mm channel: cells of
