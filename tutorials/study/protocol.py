@@ -126,9 +126,6 @@ def space_time(rows, work, out):
     """plotChannelFlow.py's picture of the densest flowing and the first
     clogging fed case of each width at DP_LIMIT (seed 1)"""
     made = []
-    for old in os.listdir(os.path.join(out, "plots")):   # pictures of an earlier report
-        if old.startswith("spacetime-"):
-            os.remove(os.path.join(out, "plots", old))
     for W in sorted({r["W_mm"] for r in rows}):
         rs = [r for r in rows if r["kind"] == "fed" and r["W_mm"] == W and r["dp_Pa"] == DP_LIMIT
               and r["seed"] == 1 and r["ok"] and not r.get("sets")]
@@ -140,6 +137,10 @@ def space_time(rows, work, out):
             d = os.path.join(work, "cases", r["name"])
             png = os.path.join(out, "plots", f"spacetime-{r['name']}.png")
             if not os.path.isdir(d):
+                # a case taken from the committed results (an earlier
+                # session's run): its picture was committed with it
+                if os.path.isfile(png):
+                    made.append((r, os.path.basename(png)))
                 continue
             res = subprocess.run([sys.executable, os.path.join(ROOT, "etc", "tools", "plotChannelFlow.py"),
                                   d, "-o", png, "--title",
@@ -147,6 +148,11 @@ def space_time(rows, work, out):
                                  capture_output=True, text=True)
             if res.returncode == 0:
                 made.append((r, os.path.basename(png)))
+    # pictures of an earlier report that are not of these cases
+    keep = {png for _, png in made}
+    for old in os.listdir(os.path.join(out, "plots")):
+        if old.startswith("spacetime-") and old not in keep:
+            os.remove(os.path.join(out, "plots", old))
     return made
 
 

@@ -563,12 +563,43 @@ def snapshot_tutorials(work, env):
     return env
 
 
+def source_tag():
+    """A hash of the solver's sources (src/ and applications/ as git tracks
+    them, with any uncommitted change): the same in every clone of the
+    same tree, unlike the binaries (their paths differ). None without git.
+    SLURRY_STUDY_SOURCE_TAG=src-<name> sets it instead (the smoke test)."""
+    import hashlib
+    forced = os.environ.get("SLURRY_STUDY_SOURCE_TAG", "")
+    if forced:
+        if not forced.startswith("src-") or not forced[4:].replace("-", "").isalnum():
+            sys.exit(f"study: SLURRY_STUDY_SOURCE_TAG={forced}: valid src-<letters, digits, ->")
+        return forced
+    def git(*args):
+        r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True)
+        return r.stdout if r.returncode == 0 else None
+    files = git("ls-files", "-s", "--", "src", "applications")
+    diff = git("diff", "HEAD", "--", "src", "applications")
+    if not files or diff is None:
+        return None
+    untracked = git("ls-files", "--others", "--exclude-standard", "--", "src", "applications") or b""
+    h = hashlib.sha1(files + diff)
+    for f in sorted(untracked.decode().split()):
+        try:
+            h.update(f.encode() + open(os.path.join(ROOT, f), "rb").read())
+        except OSError:
+            pass
+    return "src-" + h.hexdigest()[:10]
+
+
 def snapshot_build(work):
     """Copy slurryDemFoam and libslurryCoupling.so into work/build-<hash>
     and run every case of this invocation with that copy: a rebuild of the
     tree during a sweep (the linker rewrites the library in place) would
     otherwise crash the running solvers or mix versions. Returns (env,
-    short hash); the hash goes into the CSV (column solver_build)."""
+    short hash); the hash goes into the CSV (column solver_build). The tag
+    is the hash of the sources (source_tag(): the same from any clone of
+    the tree, so that finished cases committed in <out>/results are
+    reused by a later run of the same sources), else of the binaries."""
     import hashlib
     exe = shutil.which("slurryDemFoam")
     lib = os.path.join(os.environ.get("FOAM_USER_LIBBIN", ""), "libslurryCoupling.so")
@@ -578,7 +609,7 @@ def snapshot_build(work):
     for f in (exe, lib):
         with open(f, "rb") as fh:
             h.update(fh.read())
-    tag = h.hexdigest()[:10]
+    tag = source_tag() or h.hexdigest()[:10]
     d = os.path.join(work, f"build-{tag}")
     if not os.path.isdir(d):
         tmp = d + ".tmp"
@@ -631,8 +662,13 @@ def classify(res):
 # ---------------------------------------------------------------- one case
 
 class Runner:
-    def __init__(self, work, retry_failed, nice, env=None, build="", rerun_other_builds=False):
+    def __init__(self, work, retry_failed, nice, env=None, build="", rerun_other_builds=False,
+                 results=None):
         self.work = work
+        # <out>/results/<case>.json: every finished case's result, kept with
+        # the outputs (to be committed), and taken for a case that has none
+        # in work when made by the same sources (solver_build "src-...")
+        self.results = results
         self.rerun_other_builds = rerun_other_builds
         self.env, self.build = env, build
         self.retry_failed = retry_failed
@@ -643,13 +679,40 @@ class Runner:
     def case_dir(self, s):
         return os.path.join(self.work, "cases", case_name(s))
 
+    def kept(self, s):
+        """The committed result of case s, if the same sources made it"""
+        if not self.results or not str(self.build).startswith("src-"):
+            return None
+        try:
+            res = json.load(open(os.path.join(self.results, case_name(s) + ".json")))
+        except (OSError, ValueError):
+            return None
+        if res.get("solver_build") != self.build:
+            return None
+        res["kept_from"] = "results"
+        return res
+
+    def keep(self, res):
+        """Copy a finished result to <out>/results (atomically)"""
+        if not self.results:
+            return
+        os.makedirs(self.results, exist_ok=True)
+        path = os.path.join(self.results, res["name"] + ".json")
+        tmp = path + ".tmp"
+        with open(tmp, "w") as f:
+            json.dump({k: v for k, v in res.items() if k not in ("skipped", "kept_from")}, f,
+                      indent=1, sort_keys=True, default=float)
+        os.replace(tmp, path)
+
     def cached(self, s):
         """The result of a finished case, or None"""
         path = os.path.join(self.case_dir(s), "result.json")
         try:
             res = json.load(open(path))
         except (OSError, ValueError):
-            return None
+            res = self.kept(s)
+            if res is None:
+                return None
         if not res.get("complete") or {k: res.get(k) for k in spec_key(s)} != spec_key(s):
             return None
         if res.get("status") != "ok" and self.retry_failed:
@@ -663,6 +726,8 @@ class Runner:
         res = self.cached(s)
         if res is not None:
             res["skipped"] = True
+            if res.get("complete") and res.get("name") and not res.get("kept_from"):
+                self.keep(res)
             return res
         if os.path.exists(d):
             shutil.rmtree(d)
@@ -691,6 +756,8 @@ class Runner:
         with open(tmp, "w") as f:
             json.dump(res, f, indent=1, default=float)
         os.replace(tmp, os.path.join(d, "result.json"))
+        if res.get("name"):
+            self.keep(res)
         with self.lock:
             self.progress.pop(case_name(s), None)
         return res
@@ -1111,7 +1178,8 @@ def main():
     env, build = snapshot_build(work) if not a.report_only else (None, "")
     if env is not None:
         env = RUN_ENV = snapshot_tutorials(work, env)
-    runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds)
+    runner = Runner(work, a.retry_failed, a.nice, env, build, a.rerun_other_builds,
+                    results=os.path.join(out, "results"))
     csv_path = os.path.join(out, "study.csv")
 
     results = {}
@@ -1126,6 +1194,18 @@ def main():
                 continue
             if r.get("complete"):
                 results[name] = r
+        # and the committed results of these sources (an earlier session's)
+        tag, kept = source_tag(), os.path.join(out, "results")
+        if tag and os.path.isdir(kept):
+            for f in sorted(os.listdir(kept)):
+                if not f.endswith(".json") or f[:-5] in results:
+                    continue
+                try:
+                    r = json.load(open(os.path.join(kept, f)))
+                except (OSError, ValueError):
+                    continue
+                if r.get("complete") and r.get("solver_build") == tag:
+                    results[f[:-5]] = r
         write_csv(results, csv_path)
         return report(out, csv_path, mode, a, work)
 
