@@ -564,7 +564,8 @@ def snapshot_tutorials(work, env):
 
 
 def source_tag():
-    """A hash of the solver's sources (src/ and applications/ as git tracks
+    """A hash of what makes a case's result (the solver's sources, etc/,
+    the tutorials the cases are made from and this driver, as git tracks
     them, with any uncommitted change): the same in every clone of the
     same tree, unlike the binaries (their paths differ). None without git.
     SLURRY_STUDY_SOURCE_TAG=src-<name> sets it instead (the smoke test)."""
@@ -577,11 +578,16 @@ def source_tag():
     def git(*args):
         r = subprocess.run(["git", "-C", ROOT] + list(args), capture_output=True)
         return r.stdout if r.returncode == 0 else None
-    files = git("ls-files", "-s", "--", "src", "applications")
-    diff = git("diff", "HEAD", "--", "src", "applications")
+    # what makes a case's result: the solver, the tools that make the
+    # cases (etc/), the tutorials they are copied from, and this driver
+    # (analyse_case); not the reports
+    paths = ["src", "applications", "etc", "tutorials/study/study.py",
+             "tutorials/study/densePack.py"] + ["tutorials/" + t for t in SNAPSHOT_TUTORIALS]
+    files = git("ls-files", "-s", "--", *paths)
+    diff = git("diff", "HEAD", "--", *paths)
     if not files or diff is None:
         return None
-    untracked = git("ls-files", "--others", "--exclude-standard", "--", "src", "applications") or b""
+    untracked = git("ls-files", "--others", "--exclude-standard", "--", *paths) or b""
     h = hashlib.sha1(files + diff)
     for f in sorted(untracked.decode().split()):
         try:
