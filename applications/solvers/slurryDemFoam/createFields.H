@@ -83,39 +83,50 @@ volVectorField U
 // a wrong dimension set aborted in the first equation with a stack trace,
 // and a velocity of 1e160 m/s overflowed in the drag
 {
-    const auto checkDims = [](const regIOobject& f, const dimensionSet& dims, const dimensionSet& got, const char* what)
+    const auto checkDims = [](const auto& f, const dimensionSet& dims, const char* what)
     {
-        if (got != dims)
+        if (f.dimensions() != dims)
         {
             FatalErrorInFunction
-                << "field " << f.objectPath() << " has dimensions " << got << "; " << what
+                << "field " << f.objectPath() << " has dimensions " << f.dimensions() << "; " << what
                 << " needs " << dims << ": fix its dimensions entry" << exit(FatalError);
         }
     };
-    checkDims(p, dimPressure/dimDensity, p.dimensions(), "the kinematic pressure p (m2/s2)");
-    checkDims(U, dimVelocity, U.dimensions(), "the velocity U (m/s)");
-    const scalar maxSpeed = 1e4;   // m/s, the bound on the particles' and the feed's velocity
-    const auto checkU = [&](const vectorField& values, const word& where)
+    checkDims(p, dimPressure/dimDensity, "the kinematic pressure p (m2/s2)");
+    checkDims(U, dimVelocity, "the velocity U (m/s)");
+    // Every value of the internal field and of each patch: components
+    // finite and within the bound first (mag of 1e160 overflows, and
+    // OpenFOAM traps that), then the magnitude
+    const auto checkValues = [&mesh](const auto& f, const scalar bound, const char* what, const char* unit)
     {
-        forAll(values, i)
+        const auto check = [&](const auto& values, const word& where)
         {
-            const vector& v = values[i];
-            // (components first: mag of 1e160 overflows, and OpenFOAM traps that)
-            bool ok = true;
-            for (direction d = 0; d < vector::nComponents; ++d)
+            forAll(values, i)
             {
-                ok = ok && std::isfinite(v[d]) && std::abs(v[d]) <= maxSpeed;
+                bool ok = true;
+                for (direction d = 0; d < pTraits<typename std::decay_t<decltype(values)>::value_type>::nComponents; ++d)
+                {
+                    const scalar c = component(values[i], d);
+                    ok = ok && std::isfinite(c) && std::abs(c) <= bound;
+                }
+                if (!ok || mag(values[i]) > bound)
+                {
+                    FatalErrorInFunction
+                        << "field " << f.objectPath() << ": " << where << " has the " << what << " "
+                        << values[i] << " (value " << i << "): valid finite with |" << f.name()
+                        << "| <= " << bound << " " << unit << exit(FatalError);
+                }
             }
-            if (!ok || mag(v) > maxSpeed)
-            {
-                FatalErrorInFunction
-                    << "field " << U.objectPath() << ": " << where << " has the velocity " << v
-                    << " (value " << i << "): valid finite with |U| <= " << maxSpeed << " m/s"
-                    << exit(FatalError);
-            }
+        };
+        check(f.primitiveField(), "internalField");
+        forAll(f.boundaryField(), patchi)
+        {
+            check(f.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());
         }
     };
-    checkU(U.primitiveField(), "internalField");
+    // (1e4 m/s: the bound on the particles' and the feed's velocity)
+    checkValues(U, 1e4, "velocity", "m/s");
+    checkValues(p, 1e12, "kinematic pressure", "m2/s2");
     // 2D: the fluid moves in the mesh's plane (a component along the
     // empty direction entered the first step's drag)
     if (mesh.nSolutionD() == 2)
@@ -134,28 +145,6 @@ volVectorField U
                     << nl << "    Give U with that component 0" << exit(FatalError);
             }
         }
-    }
-    forAll(U.boundaryField(), patchi)
-    {
-        checkU(U.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());
-    }
-    const auto checkP = [&](const scalarField& values, const word& where)
-    {
-        forAll(values, i)
-        {
-            if (!std::isfinite(values[i]) || std::abs(values[i]) > 1e12)
-            {
-                FatalErrorInFunction
-                    << "field " << p.objectPath() << ": " << where << " has the kinematic pressure "
-                    << values[i] << " m2/s2 (value " << i << "): valid finite with |p| <= 1e12"
-                    << exit(FatalError);
-            }
-        }
-    };
-    checkP(p.primitiveField(), "internalField");
-    forAll(p.boundaryField(), patchi)
-    {
-        checkP(p.boundaryField()[patchi], "boundaryField " + mesh.boundary()[patchi].name());
     }
 }
 

@@ -163,9 +163,7 @@ void Foam::slurry::demCloudImpl<Dim>::localParticles(gathered& g) const
     g.reference.setSize(state.referencePosition.size());
     forAll(g.reference, i) g.reference[i] = toFoamPoint(state.referencePosition[i]);
     g.forcesValid = state.forcesValid;
-    // (held grains keep the DEM clock still: the file says the fluid's
-    // time, so that a restart with the grains released starts there)
-    g.demTime = frozen_ ? mesh_.time().value() : state.time;
+    g.demTime = writtenDemTime();
     g.left = nLeft_;
     g.recycled = boundary_->nInjected();
 }
@@ -236,7 +234,7 @@ bool Foam::slurry::demCloudImpl<Dim>::writeObject
         g.left = returnReduce(nLeft_, sumOp<label>());
         g.recycled = returnReduce(boundary_->nInjected(), sumOp<label>());
         g.forcesValid = returnReduce(system_->exportState().forcesValid, andOp<bool>());
-        g.demTime = frozen_ ? mesh_.time().value() : system_->time();
+        g.demTime = writtenDemTime();
         if (!Pstream::master()) return true;
     }
     else

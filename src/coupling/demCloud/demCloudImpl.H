@@ -261,6 +261,14 @@ class demCloudImpl
         label newId();
         bool parallel() const { return bool(exchange_); }
         scalar particleDensity() const { return density_; }
+
+        //- The demTime a particles file records: the DEM clock, or the
+        //  fluid's time for held grains (their clock stands still), so that
+        //  a restart with the grains released starts there
+        scalar writtenDemTime() const
+        {
+            return frozen_ ? mesh_.time().value() : system_->time();
+        }
         void takeFromFluid(label celli, const vector& impulse);
 
 public:

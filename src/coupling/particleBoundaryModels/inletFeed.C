@@ -107,20 +107,7 @@ Foam::slurry::particleBoundaryModels::inletFeed::inletFeed
                 << (packed_ ? "packed" : "random") << exit(FatalIOError);
         }
     }
-    inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
-    // Through a cyclic (or other coupled) patch no grain ever leaves: a
-    // feed there adds grains to a periodic channel without end
-    if (mesh_.boundaryMesh()[inletPatch_].coupled())
-    {
-        const polyPatch& pp = mesh_.boundaryMesh()[inletPatch_];
-        FatalIOErrorInFunction(coeffs)
-            << "keyword inletPatch = " << pp.name() << " in " << coeffs.name() << " is a patch"
-            << " of type " << pp.type() << ": a periodic channel has no inlet, and a feed there"
-            << " would add grains that never leave." << nl << "    Valid for feed, an open"
-            << " inlet patch (a channel with an outlet); in a periodic channel use"
-            << " particleBoundaryModel recycle (or remove) and seed the grains with seedParticles"
-            << exit(FatalIOError);
-    }
+    inletPatch_ = findPatch(coeffs, "inletPatch", "inlet", false);
     checkInflow(coeffs, "inletPatch", inletPatch_);
     concentration_ = readRequiredScalar(coeffs, "concentration", 0, 0.6, true, false,
         "volumetric concentration of the incoming slurry; 2D: sphere volume over slab volume");

@@ -154,7 +154,7 @@ Foam::slurry::particleBoundaryModel::New
 
 Foam::label Foam::slurry::particleBoundaryModel::findPatch
 (
-    const dictionary& dict, const word& key, const word& deflt
+    const dictionary& dict, const word& key, const word& deflt, const bool coupledAllowed
 ) const
 {
     const word name(checkedDict(dict).anyWord(key, deflt));
@@ -169,9 +169,20 @@ Foam::label Foam::slurry::particleBoundaryModel::findPatch
     // Grains enter through an open boundary only: through a wall (no
     // inflow) a feed never feeds, and a grain recycled there is put in
     // the wall's middle; an empty, symmetry or wedge patch is no inlet
-    // either. (A cyclic one is legal: no grain leaves a periodic channel,
-    // the recycling never acts.)
+    // either. A cyclic one is legal where the model allows it (recycle: no
+    // grain leaves a periodic channel, the recycling never acts), not for
+    // a feed, which would add grains that never leave.
     const polyPatch& pp = bm[patchi];
+    if (pp.coupled() && !coupledAllowed)
+    {
+        FatalIOErrorInFunction(dict)
+            << "keyword " << key << " = " << name << " in " << dict.name() << " is a patch"
+            << " of type " << pp.type() << ": a periodic channel has no inlet, and a feed there"
+            << " would add grains that never leave." << nl << "    Valid for " << type() << ", an open"
+            << " inlet patch (a channel with an outlet); in a periodic channel use"
+            << " particleBoundaryModel recycle (or remove) and seed the grains with seedParticles"
+            << exit(FatalIOError);
+    }
     if (closed(pp))
     {
         wordList open;

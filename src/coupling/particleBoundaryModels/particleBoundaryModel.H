@@ -105,8 +105,12 @@ protected:
     //- Particles brought into the mesh by the model (this processor's)
     label nInjected_;
 
-    //- The patch named by keyword key of dict (default deflt), checked
-    label findPatch(const dictionary& dict, const word& key, const word& deflt) const;
+    //- The patch named by keyword key of dict (default deflt), checked: an
+    //  open patch; a coupled (cyclic) one only if coupledAllowed
+    label findPatch
+        (
+            const dictionary& dict, const word& key, const word& deflt, const bool coupledAllowed
+        ) const;
 
     //- Patch patchi (keyword key of dict) is where the fluid enters: no
     //  other open patch has a higher total pressure or an inflow where it

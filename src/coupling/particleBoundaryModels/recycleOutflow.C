@@ -30,7 +30,7 @@ Foam::slurry::particleBoundaryModels::recycleOutflow::recycleOutflow
     inletPatch_(-1)
 {
     checkKeywords(coeffs, {"inletPatch"});
-    inletPatch_ = findPatch(coeffs, "inletPatch", "inlet");
+    inletPatch_ = findPatch(coeffs, "inletPatch", "inlet", true);
     // A grain that leaves through the inlet itself would be put back one
     // radius outside it and wait for ever: recycling needs an outlet
     const polyPatch& inlet = mesh_.boundaryMesh()[inletPatch_];
