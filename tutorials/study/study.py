@@ -974,21 +974,32 @@ FED_DP_WIDTHS = [2e-3]    # ... in these widths (4 mm at 5000 Pa: clear water at
 # this setting.
 FED_SETS = ("constant/couplingProperties:feedCoeffs/momentum+=fromFluid",)
 FED_WIDTHS = [2e-3, 4e-3]
+# The clog limit at an end of the pressure range as well, (W, dp): 2 mm
+# at 5000 Pa. Not at 100 Pa: there the 2 mm channel's sand front travels
+# 0.17 m in 5 s (cv 0.10, 2026-12-24), so a case needs about 15 s
+# simulated to reach the outlet (about 4 CPU min, 1 h for the 3-seed
+# search); 4 mm at 5000 Pa is turbulent (clear water at 13 m/s)
+FED_END_LIMITS = [(2e-3, 5000)]
 
 
 def protocol_plan():
     """The reference's protocol (issue 14): 0.5 m channels of clear water
     with sand fed at the inlet at cv. Per width: the clog limit at
-    DP_LIMIT (seed 1 over FED_CV_GRID, seeds 2 and 3 at the bracket, one
-    bisection with 3 seeds), and the velocities over the pressure range at
-    FED_DP_CV"""
+    DP_LIMIT, and in FED_END_LIMITS at the pressure range's end, with
+    every seed of the search at every tried cv (seeds 1-3 over
+    FED_CV_GRID, then one bisection with 3 seeds); and the velocities over
+    the pressure range at FED_DP_CV"""
     specs, searches = [], []
-    for W in FED_WIDTHS:
-        search = LimitSearch(W, FED_CV_GRID[W], 1, kind="fed", group="fedlimit", sets=FED_SETS)
+    limits = [(W, DP_LIMIT) for W in FED_WIDTHS] + FED_END_LIMITS
+    for W, dp in limits:
+        search = LimitSearch(W, FED_CV_GRID[W], 1, dp=dp, kind="fed", group="fedlimit",
+                             sets=FED_SETS)
         searches.append(search)
-        specs += [search.spec(cv, 1) for cv in FED_CV_GRID[W]]   # the search starts from these
+        # the search starts from these: every seed at every grid cv
+        specs += [search.spec(cv, sd) for cv in FED_CV_GRID[W] for sd in search.seeds]
+    for W in FED_DP_WIDTHS:
         for dp in DP_GRID:
-            if dp != DP_LIMIT and W in FED_DP_WIDTHS:
+            if (W, dp) not in limits:
                 specs.append(make_spec("fed", W, dp, FED_DP_CV, 1, True, "fedgrid", None, FED_SETS))
     return specs, searches
 
