@@ -27,7 +27,7 @@ ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "
 sys.path.insert(0, HERE)
 from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
-                   FED_PACK_VELOCITY, FED_SETS, FED_RUNAWAY, FED_WIDTHS, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
+                   FED_END_LIMITS, FED_PACK_VELOCITY, FED_SETS, FED_RUNAWAY, FED_WIDTHS, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
 
 def report_head(title, option, plan, source_note=""):
@@ -76,13 +76,16 @@ def limits(rows, kind, dp=DP_LIMIT):
     return out
 
 
-def fed_cv_at(rows, W, cv):
+def fed_cv_at(rows, W, cv, dp=DP_LIMIT):
+    """mean fed cv of the main fed cases of W and set cv at dp"""
     v = [r["fed_cv"] for r in rows if r["kind"] == "fed" and r["W_mm"] == W and abs(r["cv"] - cv) < 1e-9
-         and r["ok"] and math.isfinite(r["fed_cv"])]
+         and r["dp_Pa"] == dp and main_case(r) and r["ok"] and math.isfinite(r["fed_cv"])]
     return float(np.mean(v)) if v else math.nan
 
 
-def fig_limit(fed, seg, rows, out):
+def fig_limit(fed, seg, rows, out, ends=None):
+    """The flowing fraction against cv per width at DP_LIMIT, fed and
+    segment; ends: {dp: limits(...)} of the fed limits at the range's ends"""
     Ws = sorted(fed)
     fig, axes = plt.subplots(1, len(Ws), figsize=(5.5 * len(Ws), 4.2), squeeze=False)
     for ax, W in zip(axes[0], Ws):
@@ -93,6 +96,9 @@ def fig_limit(fed, seg, rows, out):
         if W in seg:
             ls = seg[W]
             ax.plot(ls["cvs"], ls["f"], "s--", color="C1", label="20 mm periodic segment")
+        for k, (dp, le) in enumerate(sorted((ends or {}).items())):
+            if W in le and le[W]["cvs"]:
+                ax.plot(le[W]["cvs"], le[W]["f"], "^-", color=f"C{k + 2}", label=f"fed, {dp:g} Pa")
         if W in REFERENCE_LIMIT:
             ax.axvline(REFERENCE_LIMIT[W], color="k", ls=":", label="the reference's limit")
         for c, v, n in zip(lf["cvs"], lf["f"], lf["n"]):
@@ -100,7 +106,8 @@ def fig_limit(fed, seg, rows, out):
         ax.set_xlabel("sand concentration cv (slab convention)")
         ax.set_ylabel("fraction of seeds flowing")
         ax.set_ylim(-0.05, 1.05)
-        ax.set_title(f"W = {W:g} mm, dp = {DP_LIMIT} Pa")
+        ax.set_title(f"W = {W:g} mm, dp = {DP_LIMIT} Pa" + (" (and the range's end)" if any(
+            W in le for le in (ends or {}).values()) else ""))
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plots", "fed_clog_limit.png"), dpi=110)
@@ -166,14 +173,146 @@ def space_time(rows, work, out):
     return made
 
 
-def report(rows, seg_rows, out, work):
+RHO_SAND = 2650.0   # the tutorials' grain density [kg/m3]
+
+
+def segment_at(seg_rows, W, dp, cv):
+    """the segment's sand velocity at W, dp (seed 1, the main grid),
+    linear in cv between the grid's two flowing cvs around cv"""
+    pts = sorted((r["cv_measured"], r["sand_velocity"]) for r in seg_rows
+                 if r["kind"] == "periodic" and r.get("group") == "grid" and r["seed"] == 1 and r["lub"]
+                 and r["W_mm"] == W and r["dp_Pa"] == dp and r["flowing"])
+    for (c0, u0), (c1, u1) in zip(pts, pts[1:]):
+        if c0 <= cv <= c1:
+            return u0 + (u1 - u0) * (cv - c0) / (c1 - c0)
+    return math.nan
+
+
+def segment_ratios(seg_rows, W, dp):
+    """(cv, sand/fluid ratio) of the main grid's flowing segments (seed 1)"""
+    return sorted((r["cv"], r["ratio"]) for r in seg_rows
+                  if r["kind"] == "periodic" and r.get("group") == "grid" and r["seed"] == 1 and r["lub"]
+                  and r["W_mm"] == W and r["dp_Pa"] == dp and r["flowing"])
+
+
+def segment_ratio(seg_rows, W, dp, cv):
+    v = [q for c, q in segment_ratios(seg_rows, W, dp) if abs(c - cv) < 1e-9]
+    return v[0] if v else math.nan
+
+
+def feed_momentum(rows, seg_rows, exp_rows, w):
+    """Why the fed channel at cv FED_DP_CV is slower than the segment: the
+    cv the channel holds, the feed's momentum, and the experiment that
+    removes the second (feedMomentum)"""
+    pairs = []
+    for f in sorted(rows, key=lambda r: (r["W_mm"], r["dp_Pa"])):
+        if not (f["kind"] == "fed" and f["seed"] == 1 and abs(f["cv"] - FED_DP_CV) < 1e-9 and f["ok"]
+                and main_case(f) and f["flowing"]):
+            continue
+        e = [r for r in exp_rows if r["W_mm"] == f["W_mm"] and r["dp_Pa"] == f["dp_Pa"]
+             and abs(r["cv"] - FED_DP_CV) < 1e-9 and r["ok"]]
+        pairs.append((f, e[0] if e else None))
+    if not pairs:
+        return
+    w("## Why the fed channel is slower than the segment")
+    w("")
+    w(f"At the same set cv {FED_DP_CV:g} and dp, the fed channel's sand is slower than the segment's at high "
+      "pressure and in the 4 mm channel (the table above). Two differences of the protocols account for it:")
+    w("")
+    w("- **The cv the channel holds.** The fed channel holds more sand than it is fed (cv in window, above), "
+      "and velocities fall with cv. `segment at held cv`: the main grid's segments (seed 1) at the same W and "
+      "dp, linear in cv between the two grid cvs around the held one.")
+    w("- **The feed's momentum.** With `momentum fromFluid` (the protocol's setting) the water accelerates "
+      "every grain from its own velocity at the inlet, as sand fed at rest; the grains leave the outlet with "
+      "their momentum. The mixture then loses the sand's momentum flux, a pressure of about "
+      "rho_s cv_fed u_f u_s (rho_s 2650 kg/m3, u_f and u_s the water's and the sand's velocities), which a "
+      "periodic segment has no inlet to pay. `feed share`: that pressure over dp. In a laminar channel the "
+      "velocities are about proportional to the driving pressure, so `expected` = segment at held cv x "
+      "(1 - feed share).")
+    w("")
+    w("| W mm | dp Pa | fed: sand m/s | ratio | held cv | segment at cv 0.1 | ratio | fed vs it | "
+      "segment at held cv | feed share of dp | expected | fed vs expected |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    other = []   # another state in the segment: its sand/fluid ratio differs by more than 0.05
+    for f, _ in pairs:
+        W, dp = f["W_mm"], f["dp_Pa"]
+        s10 = segment_at(seg_rows, W, dp, FED_DP_CV)
+        r10 = segment_ratio(seg_rows, W, dp, FED_DP_CV)
+        if abs(f["ratio"] - r10) > 0.05:
+            other.append((f, r10))
+        sh = segment_at(seg_rows, W, dp, f["cv_measured"])
+        share = RHO_SAND * f["fed_cv"] * f["fluid_velocity"] * f["sand_velocity"] / dp
+        expected = sh * (1 - share)
+        w(f"| {W:g} | {dp:g} | {fmt(f['sand_velocity'])} | {fmt(f['ratio'])} | {fmt(f['cv_measured'])} | "
+          f"{fmt(s10)} | {fmt(r10)} | {pct(f['sand_velocity'] / s10 - 1)} | {fmt(sh)} | {100 * share:.0f} % | "
+          f"{fmt(expected)} | {pct(f['sand_velocity'] / expected - 1)} |")
+    w("")
+    for f, r10 in other:
+        w(f"At {f['W_mm']:g} mm and {f['dp_Pa']:g} Pa the two are in different states, not at different costs: "
+          f"the segment's sand/fluid ratio is {fmt(r10)} against the fed channel's {fmt(f['ratio'])}. The "
+          "segment starts as a pack at rest and its sand rides on the lower wall (the bed of the main report, "
+          "gravity across the width); the fed sand enters spread across the width at the water's velocity. "
+          "The segments of this W and dp change state with cv (their ratios by cv: "
+          + ", ".join(f"{c:g}: {fmt(v)}" for c, v in segment_ratios(seg_rows, f["W_mm"], f["dp_Pa"]))
+          + "), so neither comparison above holds there.")
+        w("")
+    done = [(f, e) for f, e in pairs if e is not None]
+    if not done:
+        w("The experiment that tests this (`./feedMomentum`) has not been run: no `protocol/feedMomentum/study.csv`.")
+        w("")
+        return
+    w("**The experiment** (`tutorials/study/feedMomentum`, its cases in `protocol/feedMomentum/`): the same fed "
+      "cases with the grains entering at the segment's sand velocity and their momentum added "
+      "(`feedCoeffs { velocity (u_s 0 0); momentum added; }`). The feed then neither pays for the sand nor pushes "
+      "it (rho_s Q_s (u_in - u_s) = 0 where the channel's sand moves at u_in), and the feed rate cv u_in A makes "
+      "the channel hold about the set cv: both differences are gone, and the fed channel should match the "
+      "segment.")
+    w("")
+    w("| W mm | dp Pa | feed velocity m/s | state | sand m/s | held cv | segment at cv 0.1 | fed vs it | "
+      "segment at held cv | fed vs it | the protocol's fed case vs segment at cv 0.1 |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    gaps, before = [], []
+    skip = {(f["W_mm"], f["dp_Pa"]) for f, _ in other}
+    for f, e in done:
+        W, dp = f["W_mm"], f["dp_Pa"]
+        s10 = segment_at(seg_rows, W, dp, FED_DP_CV)
+        sh = segment_at(seg_rows, W, dp, e["cv_measured"])
+        vel = e["sets"].split("velocity+=")[-1].split(";")[0] if "velocity+=" in e["sets"] else "?"
+        if (W, dp) not in skip and math.isfinite(sh):
+            gaps.append(e["sand_velocity"] / sh - 1)
+            before.append(f["sand_velocity"] / s10 - 1)
+        w(f"| {W:g} | {dp:g} | {vel} | {e['flow_state']} | {fmt(e['sand_velocity'])} | {fmt(e['cv_measured'])} | "
+          f"{fmt(s10)} | {pct(e['sand_velocity'] / s10 - 1)} | {fmt(sh)} | {pct(e['sand_velocity'] / sh - 1)} | "
+          f"{pct(f['sand_velocity'] / s10 - 1)} |")
+    w("")
+    if not gaps:
+        return
+    w(f"Fed without the feed's momentum cost, the channel's sand is within {pct(min(gaps))} to {pct(max(gaps))} "
+      f"of the segment at the cv it holds, against {pct(min(before))} to {pct(max(before))} for the protocol's "
+      "cases at the set cv" + (" (the rows where both are in one state; " + ", ".join(f"{W:g} mm at {dp:g} Pa" for W, dp in
+                                sorted(skip)) + " left out, above)" if skip else "") + ". What is left is of the size of the segments' seed spread and window drift "
+      "(a few %) plus whatever the inlet's insertion zone and the first 0.1 m cost. The protocol keeps "
+      "`momentum fromFluid`: it is what a channel fed from a reservoir of sand at rest pays, and it keeps the "
+      "4 mm channel from running away (above); a segment cannot show that cost.")
+    w("")
+
+
+def report(rows, seg_rows, out, work, exp_rows=()):
     # the limit of the protocol's widths; a width left out (FED_WIDTHS) keeps
     # its cases in the tables below, as evidence of why
     fed = {W: v for W, v in limits(rows, "fed").items() if any(abs(W - 1e3 * w) < 1e-9 for w in FED_WIDTHS)}
     left_out = sorted({r["W_mm"] for r in rows if r["kind"] == "fed"} - set(fed))
     seg = limits(seg_rows, "periodic")
+    # the fed limits at the pressure range's ends (FED_END_LIMITS), and the
+    # segments' at the same pressure (the main study's grid: seed 1)
+    ends, seg_ends = {}, {}
+    for Wm, dp in FED_END_LIMITS:
+        le = limits(rows, "fed", dp)
+        if 1e3 * Wm in le:
+            ends.setdefault(dp, {})[1e3 * Wm] = le[1e3 * Wm]
+            seg_ends.setdefault(dp, limits(seg_rows, "periodic", dp))
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
-    fig_limit(fed, seg, rows, out)
+    fig_limit(fed, seg, rows, out, ends)
     fig_dp(rows, seg_rows, out)
     pictures = space_time(rows, work, out) if work else []
     L = report_head("The reference's protocol: sand fed into full 0.5 m channels", "", "-protocol",
@@ -181,7 +320,7 @@ def report(rows, seg_rows, out, work):
     w = L.append
     w("## Protocol")
     w("")
-    w(f"- Each case is `tutorials/channel2mmFeed` (0.5 m, two cells across, the coarse-mesh wall law "
+    w("- Each case is `tutorials/channel2mmFeed` (0.5 m, two cells across, the coarse-mesh wall law "
       "`poiseuilleWall` of the other study cases) at the width W: clear water starts at the plane-Poiseuille "
       "velocity of dp, sand (d = 0.6 mm) enters through the inlet from t = 0 at the set cv of the incoming "
       "slurry (`particleBoundaryModel feed`, ramped over 0.01 s), grains are removed at the outlet.")
@@ -199,9 +338,10 @@ def report(rows, seg_rows, out, work):
       "0.05 m/s would make a pack of any dense bin at 100 Pa, where clear water flows at 0.067 m/s).")
     w(f"- Velocities: `channelStats`' window 0.1-0.4 m, means over the last {FED_WINDOW:g} s.")
     grid = "; ".join(f"{W * 1e3:g} mm: {', '.join(f'{c:g}' for c in cvs)}" for W, cvs in FED_CV_GRID.items())
-    w(f"- The clog limit: seed 1 over cv ({grid}) at {DP_LIMIT} Pa, seeds "
-      "2 and 3 at the last flowing and the first non-flowing cv, then one bisection with 3 seeds; a cv flows "
-      "when more than half its seeds do.")
+    at = ", ".join(f"{W * 1e3:g} mm at {dp:g} Pa" for W, dp in FED_END_LIMITS)
+    w(f"- The clog limit: seeds 1, 2 and 3 at every cv of the grid ({grid}), then one bisection with 3 seeds "
+      f"between the last flowing and the first non-flowing cv; a cv flows when more than half its seeds do. "
+      f"At {DP_LIMIT} Pa in every width, and at an end of the pressure range: {at or 'none'}.")
     w("")
     w("## Clog limit at 1000 Pa: fed channels, segments and the reference")
     w("")
@@ -235,6 +375,29 @@ def report(rows, seg_rows, out, work):
     w("")
     w("![clog limit](plots/fed_clog_limit.png)")
     w("")
+    for dp in sorted(ends):
+        w(f"## Clog limit at {dp:g} Pa, an end of the pressure range")
+        w("")
+        w(f"The same search as at {DP_LIMIT} Pa. The segments' figures here are the main study's grid at "
+          f"{dp:g} Pa: seed 1 only, no bisection.")
+        w("")
+        w("| W mm | fed: last flowing set cv | fed: first not flowing | fed cv reached there | fed: every seed "
+          f"| segment (seed 1): last flowing | segment: first not flowing | fed at {DP_LIMIT} Pa: last flowing |")
+        w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for W in sorted(ends[dp]):
+            le, ls = ends[dp][W], seg_ends[dp].get(W, {})
+            first = le["first"]
+            reached = fed_cv_at(rows, W, first, dp) if first else math.nan
+            first_txt = fmt(first) if first else ("none: every tried cv flows (a lower bound)" if le["lo"] else "-")
+            w(f"| {W:g} | {fmt(le['lo'])} | {first_txt} | {fmt(reached) if first else '-'} | "
+              f"{fmt(le['lo_all'])} | {fmt(ls.get('lo'))} | {fmt(ls.get('first'))} | "
+              f"{fmt(fed.get(W, {}).get('lo'))} |")
+        w("")
+        for W in sorted(ends[dp]):
+            le = ends[dp][W]
+            w(f"- W {W:g} mm, fed at {dp:g} Pa: " + ", ".join(
+                f"cv {c:g}: {v:.2g} ({n})" for c, v, n in zip(le["cvs"], le["f"], le["n"])))
+        w("")
     w("## Every fed case")
     w("")
     w("`fed cv`: the feed's grains over the inflow since t = 0; `cv in window`: the cv measured in 0.1-0.4 m "
@@ -342,6 +505,7 @@ def report(rows, seg_rows, out, work):
     w("")
     w("![velocity against dp](plots/fed_velocity_vs_dp.png)")
     w("")
+    feed_momentum(rows, seg_rows, exp_rows, w)
     if pictures:
         w("## Along the channel")
         w("")
@@ -409,7 +573,7 @@ def sensitivity_report(rows, out):
       "a setting moves the segment's figures, the direction a fed channel would be expected to move too; "
       "the segment's own difference from the fed channel is in that report.")
     w("")
-    w(f"| setting | clog limit: last flowing cv / first not (flowing fraction there) | change of the limit | "
+    w("| setting | clog limit: last flowing cv / first not (flowing fraction there) | change of the limit | "
       + " | ".join(f"ratio at {d:g} Pa" for d in SENS_DP)
       + f" | ratio {SENS_DP[-1]:g} - {SENS_DP[0]:g} Pa | toward the reference? | cases (failed) | CPU min |")
     w("| --- | --- | --- | " + " | ".join("---" for _ in SENS_DP) + " | --- | --- | --- | --- |")
@@ -464,13 +628,21 @@ def main(argv):
     csv_path, out = argv[1], argv[2]
     work = argv[3] if len(argv) > 3 else None
     seg_csv = argv[4] if len(argv) > 4 else os.path.join(HERE, "study.csv")
-    rows = load(csv_path)
-    with open(csv_path, newline="") as f:   # the text columns analyse.load reads as numbers
+    rows = load_fed(csv_path)
+    seg_rows = load(seg_csv) if os.path.isfile(seg_csv) else []
+    exp_csv = os.path.join(os.path.dirname(os.path.abspath(csv_path)), "feedMomentum", "study.csv")
+    exp_rows = load_fed(exp_csv) if os.path.isfile(exp_csv) else []
+    return report(rows, seg_rows, out, work, exp_rows)
+
+
+def load_fed(path):
+    """analyse.load, with the text columns it reads as numbers kept"""
+    rows = load(path)
+    with open(path, newline="") as f:
         for r, raw in zip(rows, csv.DictReader(f)):
             for k in ("flow_state", "sets"):
                 r[k] = raw.get(k) or ""
-    seg_rows = load(seg_csv) if os.path.isfile(seg_csv) else []
-    return report(rows, seg_rows, out, work)
+    return rows
 
 
 if __name__ == "__main__":
