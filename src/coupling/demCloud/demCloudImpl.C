@@ -100,10 +100,13 @@ void spinFromFoam(const Foam::vector& w, slurry::dem::Vec3& s) { s = slurry::dem
 #include "demCloudLocate.C"
 #include "demCloudDomainExchange.C"
 #include "demCloudParallel.C"
-#include "demCloudStartup.C"
+#include "demCloudRead.C"
+#include "demCloudChecks.C"
 #include "demCloudIO.C"
 #include "demCloudExchange.C"
 #include "demCloudPressure.C"
+#include "demCloudConfig.C"
+#include "demCloudFluidForces.C"
 
 
 template<int Dim>
@@ -131,245 +134,6 @@ Foam::point Foam::slurry::demCloudImpl<Dim>::toFoamPoint(const DemVec& d) const
     point x(toFoam(d));
     if (Dim == 2) x.z() = zMid_;
     return x;
-}
-
-
-template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config)
-{
-    // Every keyword through checkedDict: range-checked, integers refusing
-    // non-integers, unknown keywords (typos) refused with the valid ones
-    checkedDict d(demDict_);
-    density_ = d.requiredNumber("density", {0, 1e5, true, false}, "particle density, kg/m3");
-    const dem::ContactParameter& ar = *dem::findContactParameter("apparentRadiusRatio");
-    apparentRadiusRatio_ = d.number("apparentRadiusRatio", ar.defaultValue,
-        {ar.lower, ar.upper, ar.lowerOpen, ar.upperOpen}, "lubrication reach R_I/R_T, 1 for none");
-    config.rotation = d.onOff("rotation", true);
-    config.skin = d.number("skin", 0, {0, 1, false, false}, "neighbour-list skin, m; 0 for automatic");
-    config.exactFreeFlight = d.onOff("exactFreeFlight", false);
-    // Free flight skips substeps: with one substep or grains held fixed
-    // there are none to skip, and it would be on in name only
-    if (config.exactFreeFlight && (frozen_ || nSubsteps_ < 2))
-    {
-        FatalIOErrorInFunction(demDict_)
-            << "keyword exactFreeFlight true in " << demDict_.name() << " cannot act: "
-            << (frozen_ ? "frozenParticles true" : "nSubsteps = 1") << " in "
-            << couplingDict_.name() << (frozen_ ? " holds the grains fixed (no DEM substeps)"
-                : " leaves no substep to take in closed form: valid nSubsteps in [2, 10000000]")
-            << " with exactFreeFlight; set exactFreeFlight false, or "
-            << (frozen_ ? "frozenParticles false" : "raise nSubsteps") << exit(FatalIOError);
-    }
-    overlapTolerance_ = d.number("overlapTolerance", 0.01, {0, 1, false, false},
-        "largest particle overlap at start, with another particle or a wall, a fraction of the smaller radius");
-    relaxOverlaps_ = d.onOff("relaxOverlaps", false);
-
-    // constant/g through checkedDict first: OpenFOAM's reader stops on
-    // value (nan 0 0) or (0 -9.81) naming no range, and lets a key given
-    // twice or a misspelt one pass
-    const fileName gFile(mesh_.time().globalPath()/mesh_.time().constant()/"g");
-    if (isFile(gFile))
-    {
-        checkDuplicates(gFile);
-        IFstream is(gFile);
-        dictionary gDict(is);
-        gDict.name() = gFile;
-        checkedDict gc(gDict);
-        gc.allow("dimensions");
-        // (an empty file, or one with a broken header, read as no gravity)
-        if (!gc.found("value"))
-        {
-            FatalIOErrorInFunction(gDict)
-                << "missing keyword value in " << gFile << " (empty, or its FoamFile"
-                << " header broken: the grains would fall with no gravity); valid,"
-                << " value (x y z) in m/s2, components in [-1000, 1000], e.g. (0 -9.81 0),"
-                << " or no constant/g for a run without gravity" << exit(FatalIOError);
-        }
-        gc.vectorValue("value", Zero, 1e3, "m/s2, gravity");
-        gc.checkUnknown();
-    }
-    const uniformDimensionedVectorField g
-    (
-        IOobject("g", mesh_.time().constant(), mesh_, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
-        dimensionedVector(dimAcceleration, Zero)
-    );
-    checkGravity(g);
-    config.gravity = toDem(g.value());
-    config.fluidDensity = fields_.rho.value();
-    config.fluidViscosity = fields_.rho.value()*gAverage(fields_.nu.primitiveField());
-    // p excludes the hydrostatic part: buoyancy is applied by the DEM
-    config.buoyancy = true;
-
-    // The contact sub-dictionary: keys, defaults and ranges from the DEM
-    // library's one table (slurryDem/contact/ContactSchema.hpp)
-    checkedDict c(d.subDict("contact", "the contact law"));
-    dem::ContactSettings& s = config.contact;
-    for (const dem::ContactParameter& p : dem::contactParameters)
-    {
-        if (!p.inSettings) continue;
-        const word key(std::string(p.key));
-        scalar v = p.defaultValue;
-        if (p.kind == dem::ParameterKind::real)
-        {
-            v = c.number(key, p.defaultValue, {p.lower, p.upper, p.lowerOpen, p.upperOpen},
-                std::string(p.meaning).c_str());
-        }
-        else if (p.kind == dem::ParameterKind::onOff)
-        {
-            v = c.onOff(key, p.defaultValue != 0) ? 1 : 0;
-        }
-        else
-        {
-            wordList choices;
-            for (const std::string_view w : p.choices) if (!w.empty()) choices.append(word(std::string(w)));
-            v = p.choiceIndex(c.choice(key, word(p.defaultText()), choices));
-        }
-        dem::setContactParameter(s, p.key, v);
-    }
-    config.timeStepGuard.stepsPerCollision =
-        c.number("stepsPerCollision", config.timeStepGuard.stepsPerCollision, {1, 1000, false, false},
-            "DEM steps per collision time");
-    collisionTime_ = c.number("collisionTime", 0, {0, 1, false, false},
-        "linear law: collision time, s; 0 to use normalStiffness");
-    if (collisionTime_ > 0 && (c.found("normalStiffness") || s.normalModel == dem::NormalModel::hertz))
-    {
-        FatalIOErrorInFunction(c.dict())
-            << "keyword collisionTime = " << collisionTime_ << " in " << c.dict().name()
-            << (c.found("normalStiffness") ? " and normalStiffness are both given: collisionTime sets"
-                " the stiffness of the linear law; keep one of them"
-                : " is for the linear law; normalModel is hertz (it uses youngModulus and poissonRatio)")
-            << exit(FatalIOError);
-    }
-    c.checkUnknown();
-    d.checkUnknown();
-    Info<< "DEM contact parameters in effect:";
-    for (const dem::ContactParameter& p : dem::contactParameters)
-    {
-        const scalar v = p.inSettings ? dem::contactParameterValue(s, p.key) : apparentRadiusRatio_;
-        Info<< " " << std::string(p.key).c_str() << " " << p.valueText(v).c_str() << ";";
-    }
-    Info<< nl << endl;
-
-    addWalls(config);
-    addPeriodicity(config);
-}
-
-
-template<int Dim>
-Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
-(
-    const interpolation<vector>& UInterp, const point& x, label c
-)
-{
-    // wallProfile in a wall cell: the cell mean shaped by the laminar
-    // profile across the channel, from the nearest wall plane (the
-    // profile's mean over the cell is 1: the cell's fluid is unchanged)
-    if (wallProfile_ && !wallFaces_[c].empty())
-    {
-        const wallFaceOfCell* nearest = nullptr;
-        scalar sNearest = GREAT;
-        for (const wallFaceOfCell& w : wallFaces_[c])
-        {
-            const scalar s = (x - w.centre) & w.normal;
-            if (s < sNearest)
-            {
-                sNearest = s;
-                nearest = &w;
-            }
-        }
-        return fields_.U[c]
-           *channelWalls::profileRatio(sNearest, nearest->a, nearest->b, nearest->width);
-    }
-    // cellPoint as OpenFOAM's cellPointWeight does it (the first of the
-    // cell's tetrahedra that holds the point, the same tolerance, the same
-    // sums: bitwise the same value), with the cell's tetrahedra decomposed
-    // once instead of at every call; any other case goes to OpenFOAM's
-    const auto* cellPoint = dynamic_cast<const interpolationCellPoint<vector>*>(&UInterp);
-    if (!cellPoint) return UInterp.interpolate(x, c);
-    List<tetIndices>& tets = cellTets_[c];
-    if (tets.empty()) tets = polyMeshTetDecomposition::cellTetIndices(mesh_, c);
-    const scalar V = mesh_.cellVolumes()[c];
-    const scalar tol = cellPointWeight::tol;
-    barycentric w;
-    for (const tetIndices& t : tets)
-    {
-        const scalar det = t.tet(mesh_).pointToBarycentric(x, w);
-        if
-        (
-            mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
-         && w[0] + w[1] + w[2] < 1 + tol
-        )
-        {
-            return cellPoint->interpolate(w, t);
-        }
-    }
-    return UInterp.interpolate(x, c);  // outside all: OpenFOAM's nearest tet
-}
-
-
-template<int Dim>
-void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
-{
-    checkParticleStates("before the DEM substeps");
-    // The fluid velocity the grains see: U, or with a coarse-grained
-    // exchange U smoothed by the operator that spreads the drag source
-    // (its adjoint), zero-gradient at walls: the grains see the mean over
-    // the coarse-graining length, not the mesh's sub-grid drop to the wall
-    tmp<volVectorField> tU(fields_.U);
-    if (porosity_->smoothsExchange())
-    {
-        tU = tmp<volVectorField>::New
-        (
-            IOobject
-            (
-                "UCoarseGrained", mesh_.time().timeName(), mesh_,
-                IOobject::NO_READ, IOobject::NO_WRITE, false
-            ),
-            mesh_, dimensionedVector(fields_.U.dimensions(), Zero),
-            zeroGradientFvPatchVectorField::typeName
-        );
-        volVectorField& Uc = tU.ref();
-        Uc.primitiveFieldRef() = fields_.U.primitiveField();
-        const scalarList radii(system_->radii().begin(), system_->radii().end());
-        porosity_->smoothDensity(radii, Uc.primitiveFieldRef());
-        Uc.correctBoundaryConditions();
-    }
-    const volVectorField& U = tU();
-    autoPtr<interpolation<vector>> UInterp(interpolation<vector>::New(interpolationScheme_, U));
-    const volVectorField gradp(fvc::grad(fields_.p));
-    const scalar rho = fields_.rho.value();
-    const vector G = fields_.drivingPressureGradient.value();
-    const scalarField& eps = fields_.porosity.primitiveField();
-    const scalarField& nu = fields_.nu.primitiveField();
-
-    const auto& ids = system_->ids();
-    const auto& x = system_->positions();
-    const auto& v = system_->velocities();
-    const auto& r = system_->radii();
-    coupling_->startStep(KOfId_.size());
-    for (std::size_t i = 0; i < system_->size(); ++i)
-    {
-        const label c = cellOfId_[ids[i]];
-        const point xi = toFoamPoint(x[i]);
-        const vector uf = interpolateU(UInterp(), xi, c);
-        const vector slipVector(uf - toFoam(v[i]));
-        const scalar slip = mag(slipVector);
-        const scalar Vp = sphereVolume(r[i]);
-        const scalar K = drag_->K(eps[c], slip, 2*r[i], rho, rho*nu[c]);
-        // Model A: pressure-gradient force and the mean driving gradient
-        const vector F = Vp*(G - rho*gradp[c]);
-        // The drag as the coupling scheme hands it to the substeps
-        const momentumCoupling::substepForces s
-        (
-            coupling_->substeps
-            (
-                {label(ids[i]), K, slipVector, system_->particleMass(i), Vp, xi, c, eps[c], rho},
-                F
-            )
-        );
-        system_->setFluidForce(i, s.K, toDem(uf), toDem(s.force));
-        KOfId_[ids[i]] = K;
-        uFluidOfId_[ids[i]] = uf;
-    }
 }
 
 
@@ -424,6 +188,8 @@ void Foam::slurry::demCloudImpl<Dim>::checkCounts() const
     }
 }
 
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * //
 
 template<int Dim>
 Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)

@@ -15,7 +15,7 @@ Description
     raised, every processor waits for that print (mpirun ends the job when
     the first of them exits), and all exit with 1. Serial: raise() with
     the caller's setting (the error's own exit, or its exceptions).
-    Used by the runaway-grain stop (demCloudStartup.C) and the
+    Used by the runaway-grain stop (demCloudChecks.C) and the
     continuity-error stop (slurryDemFoam's continuityErrors.H).
 
 \*---------------------------------------------------------------------------*/
