@@ -159,6 +159,7 @@ SourceFiles
 #define slurryInletFeed_H
 
 #include "particleBoundaryModel.H"
+#include "mathematicalConstants.H"
 #include "diameterDistribution.H"
 #include "feedTemplate.H"
 #include "Function1.H"
@@ -249,6 +250,11 @@ class inletFeed
         scalar lastInflow_;
         scalar lastRamp_;
 
+    //- A sphere's volume [m3] of diameter d
+    static scalar grainVolume(const scalar d)
+    {
+        return constant::mathematical::pi/6.0*d*d*d;
+    }
     //- The inlet's faces gathered from all processors and sorted
     void gatherInlet();
     //- The ramp's entries hold no nan or inf (OpenFOAM's readers name no
