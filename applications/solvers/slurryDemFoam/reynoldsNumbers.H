@@ -24,12 +24,13 @@ if (hydraulicDiameter > 0)
     scalar grainRe = 0;
     if (particles)
     {
-        const pointField x(particles->positions());
+        // each grain's cell as the coupling located it (no mesh search)
+        const labelList cells(particles->cells());
         const vectorField v(particles->velocities());
         const scalarField r(particles->radii());
-        forAll(x, i)
+        forAll(cells, i)
         {
-            const label c = mesh.findCell(x[i]);
+            const label c = cells[i];
             if (c < 0) continue;
             grainRe = max(grainRe, eps[c]*mag(U[c] - v[i])*2*r[i]/nu[c]);
         }

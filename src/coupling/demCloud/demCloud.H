@@ -142,6 +142,8 @@ public:
         virtual pointField positions() const = 0;
         virtual vectorField velocities() const = 0;
         virtual scalarField radii() const = 0;
+        //- The mesh cell each particle is in (the one the coupling uses)
+        virtual labelList cells() const = 0;
         //- Overlapping contacts per particle (particles and walls)
         virtual labelList contactsPerParticle() const = 0;
         //- Particle-particle and particle-wall contacts now

@@ -12,7 +12,7 @@ Description
 template<int Dim>
 Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
 (
-    const interpolation<vector>& UInterp, const point& x, label c
+    const interpolation<vector>& UInterp, const point& x, label c, label& tetHint
 )
 {
     // wallProfile in a wall cell: the cell mean shaped by the laminar
@@ -45,18 +45,28 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
     const scalar V = mesh_.cellVolumes()[c];
     const scalar tol = cellPointWeight::tol;
     barycentric w;
-    for (const tetIndices& t : tets)
+    const auto holds = [&](const tetIndices& t)
     {
         const scalar det = t.tet(mesh_).pointToBarycentric(x, w);
-        if
-        (
-            mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
-         && w[0] + w[1] + w[2] < 1 + tol
-        )
+        return mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+            && w[0] + w[1] + w[2] < 1 + tol;
+    };
+    // The hint first: a point strictly inside one tetrahedron gives the
+    // same value whichever is tried first; on a face the two tetrahedra's
+    // values agree to rounding (cellPoint is continuous in the cell)
+    if (tetHint >= 0 && tetHint < tets.size() && holds(tets[tetHint]))
+    {
+        return cellPoint->interpolate(w, tets[tetHint]);
+    }
+    forAll(tets, k)
+    {
+        if (k != tetHint && holds(tets[k]))
         {
-            return cellPoint->interpolate(w, t);
+            tetHint = k;
+            return cellPoint->interpolate(w, tets[k]);
         }
     }
+    tetHint = -1;
     return UInterp.interpolate(x, c);  // outside all: OpenFOAM's nearest tet
 }
 
@@ -105,7 +115,7 @@ void Foam::slurry::demCloudImpl<Dim>::setFluidForces()
     {
         const label c = cellOfId_[ids[i]];
         const point xi = toFoamPoint(x[i]);
-        const vector uf = interpolateU(UInterp(), xi, c);
+        const vector uf = interpolateU(UInterp(), xi, c, tetOfId_[ids[i]]);
         const vector slipVector(uf - toFoam(v[i]));
         const scalar slip = mag(slipVector);
         const scalar Vp = sphereVolume(r[i]);

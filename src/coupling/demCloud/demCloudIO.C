@@ -116,6 +116,15 @@ Foam::scalarField Foam::slurry::demCloudImpl<Dim>::radii() const
 
 
 template<int Dim>
+Foam::labelList Foam::slurry::demCloudImpl<Dim>::cells() const
+{
+    labelList l(system_->size());
+    forAll(l, i) l[i] = cellOfId_[system_->ids()[i]];
+    return l;
+}
+
+
+template<int Dim>
 Foam::labelList Foam::slurry::demCloudImpl<Dim>::contactsPerParticle() const
 {
     const std::vector<int> c(system_->contactsPerParticle());

@@ -164,6 +164,7 @@ Foam::label Foam::slurry::demCloudImpl<Dim>::newId()
     cellOfId_.setSize(nextId_, -1);
     KOfId_.setSize(nextId_, 0);
     uFluidOfId_.setSize(nextId_, Zero);
+    tetOfId_.setSize(nextId_, -1);
     return id;
 }
 

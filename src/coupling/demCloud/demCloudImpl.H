@@ -95,6 +95,10 @@ class demCloudImpl
     //- Tetrahedra of the cells the fluid velocity was interpolated in
     //  (decomposed on first use)
     List<List<tetIndices>> cellTets_;
+    //- Per particle id, the index in cellTets_ of its cell of the
+    //  tetrahedron that held it at the last interpolation (a hint tried
+    //  first: the grains move a fraction of a cell per step)
+    DynamicList<label> tetOfId_;
 
     //- 2D: the slab's mid-plane z of the particle centres
     scalar zMid_;
@@ -205,8 +209,12 @@ class demCloudImpl
         //  those brought in, less those that left; logged
         void checkCounts() const;
         void setFluidForces();
-        //- Fluid velocity at x in cell c
-        vector interpolateU(const interpolation<vector>& UInterp, const point& x, label c);
+        //- Fluid velocity at x in cell c; tetHint: the tetrahedron of c
+        //  tried first, set to the one that holds x
+        vector interpolateU
+        (
+            const interpolation<vector>& UInterp, const point& x, label c, label& tetHint
+        );
         //- wallProfile: the wall faces of the wall cells (collective)
         void findWallFaces();
         void writeVtk() const;
@@ -285,6 +293,7 @@ public:
     pointField positions() const;
     vectorField velocities() const;
     scalarField radii() const;
+    labelList cells() const;
     labelList contactsPerParticle() const;
     labelPair contactCounts() const;
     label nLeft() const { return nLeft_; }

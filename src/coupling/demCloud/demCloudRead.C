@@ -138,6 +138,7 @@ void Foam::slurry::demCloudImpl<Dim>::readParticles()
     cellOfId_.setSize(nextId_, -1);
     KOfId_.setSize(nextId_, 0);
     uFluidOfId_.setSize(nextId_, Zero);
+    tetOfId_.setSize(nextId_, -1);
     label nOutside = 0;
     for (label i = 0; i < n; ++i)
     {
