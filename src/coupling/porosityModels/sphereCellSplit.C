@@ -158,6 +158,7 @@ Foam::slurry::sphereCellSplit::sphereCellSplit(const fvMesh& mesh)
 :
     mesh_(mesh),
     emptyDir_(mesh.nSolutionD() == 2 ? label(findMin(mesh.geometricD())) : -1),
+    unitNormal_(mesh.faceAreas()/mag(mesh.faceAreas())),
     thickness_(mesh.nCells(), GREAT)
 {
     const vectorField& C = mesh_.cellCentres();
@@ -179,8 +180,9 @@ Foam::vector Foam::slurry::sphereCellSplit::outwardNormal
     label facei, label celli
 ) const
 {
-    const vector& S = mesh_.faceAreas()[facei];
-    return (mesh_.faceOwner()[facei] == celli ? 1 : -1)*S/mag(S);
+    // -(S/|S|) is (-S)/|S| exactly: the same value as computed per call
+    const vector& n = unitNormal_[facei];
+    return mesh_.faceOwner()[facei] == celli ? n : -n;
 }
 
 

@@ -49,6 +49,10 @@ class sphereCellSplit
     //  particle), -1 in 3D
     label emptyDir_;
 
+    //- Unit normal of each face, along its area vector (the mesh is
+    //  static: computed once, not per grain and face)
+    vectorField unitNormal_;
+
     //- Twice the smallest distance from each cell centre to its faces
     scalarField thickness_;
 
