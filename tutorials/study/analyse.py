@@ -316,7 +316,10 @@ def clog_limits(rows):
     return out
 
 
-def fig_clog(rows, limits, out):
+def fig_clog(rows, limits, out, fed=None):
+    """The segments' fraction of seeds not flowing against cv at DP_LIMIT
+    (and fed: protocol.limits of the fed 0.5 m channels, beside them) and
+    the seed-1 outcome map"""
     Ws = widths(rows)
     fig, axes = plt.subplots(1, 2, figsize=(11.5, 4.4))
     ax = axes[0]
@@ -332,10 +335,14 @@ def fig_clog(rows, limits, out):
         if W in REFERENCE_LIMIT:
             ax.plot([REFERENCE_LIMIT[W]], [0.0], "*", ms=14, color=c, mec="k", zorder=5,
                     label=f"reference limit W {W:g} mm: {REFERENCE_LIMIT[W]}")
+        F = (fed or {}).get(W)
+        if F and F["cvs"]:
+            ax.plot(F["cvs"], [1 - f for f in F["f"]], "s--", color=c, mfc="none",
+                    label=f"fed 0.5 m channel W {W:g} mm (set cv; seeds {min(F['n'])}-{max(F['n'])})")
     ax.set_xlabel("cv")
-    ax.set_ylabel(f"clog probability at {DP_LIMIT} Pa")
+    ax.set_ylabel(f"fraction of seeds not flowing at {DP_LIMIT} Pa")
     ax.set_ylim(-0.05, 1.05)
-    ax.set_title("clogged fraction of seeds; band: last all-flowing to first clogging cv", fontsize=10)
+    ax.set_title("fraction of seeds not flowing; band: last all-flowing to first clogging segment cv", fontsize=10)
     ax.grid(True, alpha=0.3)
     legend(ax, fontsize=7)
     ax = axes[1]
@@ -1006,6 +1013,30 @@ def cost_and_limits(c, w):
     w("")
 
 
+def side_studies(out, mode):
+    """The rows of the protocol's and the sensitivity table's CSVs next to
+    this report (out/protocol, out/sensitivity), for the full study; [] for
+    one not there"""
+    found = []
+    for part in ("protocol", "sensitivity"):
+        path = os.path.join(out, part, "study.csv")
+        if mode == "full" and os.path.isfile(path):
+            import protocol   # it imports this module: imported here, once this one is loaded
+            found.append(protocol.load_fed(path))
+        else:
+            found.append([])
+    return found
+
+
+def at_a_glance_lines(c, fed_rows, sens_rows):
+    """The main study's findings beside the protocol's fed channels and the
+    sensitivity table (protocol.findings_summary); none without either"""
+    if not (fed_rows or sens_rows):
+        return []
+    import protocol
+    return protocol.findings_summary(c, fed_rows, sens_rows)
+
+
 def report(rows, out, mode, csv_path, work=None):
     global MU
     par = tutorial_parameters()
@@ -1021,7 +1052,12 @@ def report(rows, out, mode, csv_path, work=None):
     kn = powerlaw_indices(rows)
     fig_powerlaw(kn, plots)
     limits = clog_limits(rows)
-    fig_clog(rows, limits, plots)
+    fed_rows, sens_rows = side_studies(out, mode)
+    fed_limits = {}
+    if fed_rows:
+        import protocol   # it imports this module: imported here, once this one is loaded
+        fed_limits = protocol.limits(fed_rows, "fed")
+    fig_clog(rows, limits, plots, fed_limits)
     pairs = lubrication_pairs(rows)
     fig_lubrication(pairs, plots)
     fulls = full_pairs(rows)
@@ -1061,6 +1097,7 @@ def report(rows, out, mode, csv_path, work=None):
         w("")
         w(f"**This is a `-{mode}` run: too few cases for the findings; the verdicts below are computed all the same.**")
     w("")
+    at_a_glance = len(L)   # the findings summary goes here, once the findings' data exist
     w("## Set-up: what is simulated, and what is not tuned")
     w("")
     w(f"- Sand: 30-mesh quartz, d = {par['diameter']} m, density {par['density']} kg/m3; water: "
@@ -1096,6 +1133,7 @@ def report(rows, out, mode, csv_path, work=None):
     for section in (finding_velocities, finding_ratio, finding_limit, finding_powerlaw,
                     finding_lubrication, segment_vs_full, cost_and_limits):
         section(c, w)
+    L[at_a_glance:at_a_glance] = at_a_glance_lines(c, fed_rows, sens_rows)
     with open(os.path.join(out, "REPORT.md"), "w") as f:
         f.write("\n".join(L) + "\n")
 

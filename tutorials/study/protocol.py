@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
 sys.path.insert(0, HERE)
-from analyse import REFERENCE_LIMIT, fmt, load, pct  # noqa: E402
+from analyse import REFERENCE_LIMIT, REF_LENGTH, fit_power, fmt, load, pct  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
                    FED_END_LIMITS, FED_PACK_VELOCITY, FED_SETS, FED_RUNAWAY, FED_WIDTHS, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
@@ -198,6 +198,258 @@ def segment_ratios(seg_rows, W, dp):
 def segment_ratio(seg_rows, W, dp, cv):
     v = [q for c, q in segment_ratios(seg_rows, W, dp) if abs(c - cv) < 1e-9]
     return v[0] if v else math.nan
+
+
+
+# ------------------------------------------------------ the findings at a glance
+
+def ratio_noise(seg_rows):
+    """the segments' ratio noise: the largest range between seeds at one
+    setting (finding 2's), at least 0.01"""
+    sets = {}
+    for r in seg_rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            sets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["ratio"])
+    ranges = [max(v) - min(v) for v in sets.values() if len(v) >= 2]
+    return max(max(ranges) if ranges else 0.0, 0.01)
+
+
+def slopes_verdict(items):
+    """finding 1's rule over (sand slope, fluid slope, sand R2, fluid R2)
+    fits, given every flowing case has the sand slower: agrees (negative,
+    parallel within 0.2, R2 >= 0.95), partly (negative), differs"""
+    if not items:
+        return "not enough cv"
+    neg = all(a < 0 and b < 0 for a, b, _, _ in items)
+    parallel = all(abs(a - b) < 0.2 for a, b, _, _ in items)
+    power = all(min(ra, rb) >= 0.95 for _, _, ra, rb in items)
+    return "agrees" if neg and parallel and power else "partly" if neg else "differs"
+
+
+def findings_summary(c, fed_rows, sens_rows):
+    """The five findings as the reference states them | ours in the fed
+    0.5 m channel | ours in the periodic segment | verdict | the unknown of
+    the sensitivity table that moves ours toward the reference. c: the
+    main report's data (analyse.report); fed_rows, sens_rows: the protocol's
+    and the sensitivity table's CSV rows (empty if not run). Lines of
+    REPORT.md."""
+    seg = [r for r in c.rows if r["kind"] == "periodic" and r["lub"] and r["ok"]]
+    fed = [r for r in fed_rows if r["kind"] == "fed" and r["ok"] and main_case(r)]
+    table = sensitivity_table(sens_rows) if sens_rows else []
+    base = table[0] if table else None
+    noise = ratio_noise(c.rows)
+    rows = []
+
+    # 1. sand slower; velocities against cv as parallel power laws
+    def slower(rs):
+        fl = [r for r in rs if r["flowing"]]
+        if not fl:
+            return "no flowing case", []
+        rat = [r["ratio"] for r in fl]
+        return (f"sand slower in {sum(q < 1 for q in rat)} of {len(fl)} flowing cases (ratio "
+                f"{min(rat):.2f}-{max(rat):.2f})"), fl
+    fed_txt, fed_fl = slower(fed)
+    fits_fed, parts = [], []
+    for W in sorted({r["W_mm"] for r in fed_fl}):
+        sel = [r for r in fed_fl if r["W_mm"] == W and r["dp_Pa"] == DP_LIMIT]
+        fs = fit_power([r["cv"] for r in sel], [r["sand_velocity"] for r in sel])
+        ff = fit_power([r["cv"] for r in sel], [r["fluid_velocity"] for r in sel])
+        if fs and ff and len({r["cv"] for r in sel}) >= 3:
+            fits_fed.append((fs[1], ff[1], fs[2], ff[2]))
+            parts.append(f"{W:g} mm at {DP_LIMIT} Pa: sand slope {fs[1]:.2f} (R2 {fs[2]:.2f}), fluid {ff[1]:.2f} "
+                         f"(R2 {ff[2]:.2f}) over {len({r['cv'] for r in sel})} cv")
+    seg_txt, seg_fl = slower([r for r in c.ok if r["kind"] == "periodic"])   # finding 1's count
+    fits_seg, sparts = [], []
+    for W in c.Ws:
+        pairs = [(c.fits[(W, dp, "sand_velocity")][0], c.fits[(W, dp, "fluid_velocity")][0])
+                 for dp in sorted({k[1] for k in c.fits if k[0] == W})
+                 if c.fits.get((W, dp, "sand_velocity"), (None, 0))[0]
+                 and c.fits.get((W, dp, "fluid_velocity"), (None, 0))[0]
+                 and c.fits[(W, dp, "sand_velocity")][1] >= 3]
+        for fs, ff in pairs:
+            fits_seg.append((fs[1], ff[1], fs[2], ff[2]))
+        if pairs:
+            sparts.append(f"{W:g} mm: mean slopes sand {np.mean([a[1] for a, _ in pairs]):.2f}, fluid "
+                          f"{np.mean([b[1] for _, b in pairs]):.2f} over {len(pairs)} pressures")
+    rows.append(("1. Sand slower than the fluid; both velocities fall with cv as power laws (parallel lines)",
+                 "; ".join([fed_txt] + parts), "; ".join([seg_txt] + sparts),
+                 f"fed: {slopes_verdict(fits_fed) if fed_fl and all(r['ratio'] < 1 for r in fed_fl) else 'differs'}"
+                 f"; segment: {slopes_verdict(fits_seg) if seg_fl and all(r['ratio'] < 1 for r in seg_fl) else 'differs'}",
+                 "not varied (the table measures the limit and the ratio's trend); the knee near cv 0.2 is the "
+                 "drag closure's switch (finding 1)"))
+
+    # 2. the ratio against pressure
+    def ratio_series(rs, kind):
+        out = []
+        for W in sorted({r["W_mm"] for r in rs}):
+            for cv in sorted({r["cv"] for r in rs if r["W_mm"] == W}):
+                sel = sorted([r for r in rs if r["W_mm"] == W and r["cv"] == cv and r["seed"] == 1
+                              and r["flowing"]], key=lambda r: r["dp_Pa"])
+                if len(sel) >= 2:
+                    out.append((W, cv, sel))
+        return out
+    fs_ = ratio_series(fed, "fed")
+    ss_ = ratio_series(seg, "periodic")
+    def count(series):
+        ch = [sel[-1]["ratio"] - sel[0]["ratio"] for _, _, sel in series]
+        return sum(x < -noise for x in ch), sum(x > noise for x in ch), len(ch)
+    f_fall, f_rise, f_n = count(fs_)
+    s_fall, s_rise, s_n = count(ss_)
+    fed2 = "; ".join(f"{W:g} mm cv {cv:g}: " + ", ".join(f"{r['dp_Pa']:g} Pa {r['ratio']:.3f}" for r in sel)
+                     for W, cv, sel in fs_) or "fewer than 2 flowing pressures at any cv"
+    not_flowing = sorted({r["dp_Pa"] for r in fed if abs(r["cv"] - FED_DP_CV) < 1e-9 and not r["flowing"]})
+    if not_flowing:
+        fed2 += " (not flowing at " + ", ".join(f"{d:g}" for d in not_flowing) + " Pa)"
+    def verdict2(fall, rise, n):
+        return "no series" if not n else "agrees" if fall == n else "partly" if fall > n / 2 else "differs"
+    sens2 = "not run"
+    if table:
+        tr = [(row["label"], ratio_trend(row["ratio"])) for row in table if math.isfinite(ratio_trend(row["ratio"]))]
+        if tr:
+            lo_, hi_ = min(tr, key=lambda t: t[1]), max(tr, key=lambda t: t[1])
+            falls = [t for t in tr if t[1] < -noise]
+            sens2 = (f"the ratio at cv 0.1 from {SENS_DP[0]} to {SENS_DP[-1]} Pa changes by {lo_[1]:+.2f} "
+                     f"({lo_[0]}) to {hi_[1]:+.2f} ({hi_[0]}) over the {len(tr)} rows that flow at both: "
+                     + ("none falls: no single unknown explains the difference" if not falls else
+                        "it falls with " + ", ".join(t[0] for t in falls)))
+    rows.append(("2. The sand/fluid ratio falls as pressure rises, then levels off",
+                 fed2 + f": falls beyond the noise ({noise:.3f}) in {f_fall}, rises in {f_rise} of {f_n}",
+                 f"falls beyond the noise in {s_fall}, rises in {s_rise} of {s_n} (W, cv) series",
+                 f"fed: {verdict2(f_fall, f_rise, f_n)}; segment: {verdict2(s_fall, s_rise, s_n)}", sens2))
+
+    # 3. the clog limit
+    fl = limits(fed_rows, "fed") if fed_rows else {}
+    ends = {}
+    for Wm, dp in FED_END_LIMITS:
+        le = limits(fed_rows, "fed", dp) if fed_rows else {}
+        if 1e3 * Wm in le:
+            ends[(1e3 * Wm, dp)] = le[1e3 * Wm]
+    fed3, seg3, v_fed, v_seg = [], [], [], []
+    for W in c.Ws:
+        ref = REFERENCE_LIMIT.get(W)
+        if W in fl:
+            lf = fl[W]
+            fed3.append(f"{W:g} mm: {fmt(lf['lo_all'])} in every seed, {fmt(lf['lo'])} in most, first not "
+                        f"{fmt(lf['first']) if lf['first'] else 'none tried'}")
+            if ref is not None and lf["lo_all"] is not None:
+                inside = lf["lo_all"] - 1e-9 <= ref <= (lf["first"] if lf["first"] else math.inf) + 1e-9
+                v_fed.append(f"{W:g} mm {'agrees' if inside else 'differs'}")
+            for (We, dp), le in ends.items():
+                if We != W:
+                    continue
+                fed3.append(f"{W:g} mm at {dp:g} Pa: {fmt(le['lo_all'])} in every seed, {fmt(le['lo'])} in "
+                            f"most, first not {fmt(le['first']) if le['first'] else 'none tried'}"
+                            + (" (every tried cv flows: a lower bound)" if le["first"] is None else ""))
+                if le["lo"] is not None and lf["lo"] is not None:
+                    d = le["lo"] - lf["lo"]
+                    # every tried cv flowing at dp: the limit there is a lower bound
+                    bound = le["first"] is None
+                    verdict = ("agrees" if abs(d) <= 0.05 and not bound else
+                               "differs" if d > 0.05 or not bound else "undecided: a lower bound below it")
+                    v_fed.append(f"pressure dependence {W:g} mm {DP_LIMIT}-{dp:g} Pa {'>= ' if bound else ''}"
+                                 f"{d:+.2f} in cv: {verdict}")
+        Lm = c.limits.get(W)
+        if Lm:
+            seg3.append(f"{W:g} mm: {fmt(Lm['lo'])} in every seed, first clog {fmt(Lm['first'])}, 50 % at "
+                        f"{fmt(Lm['c50'])}")
+            if ref is not None and Lm["lo"] is not None:
+                inside = Lm["lo"] - 1e-9 <= ref <= (Lm["first"] if Lm["first"] else math.inf) + 1e-9
+                v_seg.append(f"{W:g} mm {'agrees' if inside else 'differs'}")
+    sens3 = "not run"
+    if table:
+        ref = REFERENCE_LIMIT.get(SENS_W * 1e3)
+        b = limit_mid(base["lim"])
+        moves = [(row["label"], limit_mid(row["lim"])) for row in table[1:] if math.isfinite(limit_mid(row["lim"]))]
+        toward = sorted([m for m in moves if abs(m[1] - ref) < abs(b - ref)], key=lambda m: abs(m[1] - ref))
+        lims = {row["label"]: row["lim"] for row in table}
+        def bracket(lab):
+            lm = lims[lab]
+            return f"{fmt(lm['lo'])} / {fmt(lm['first'])}"
+        reach = [lab for lab, lm in lims.items() if lm["lo"] is not None and lm["first"] is not None
+                 and lm["lo"] - 1e-9 <= ref <= lm["first"] + 1e-9]
+        sens3 = (f"the {SENS_W * 1e3:g} mm segment's last flowing / first not flowing cv: {bracket(base['label'])} "
+                 "with the tutorial settings; nearest the reference: "
+                 + ("; ".join(f"{lab} {bracket(lab)}" for lab, _ in toward[:3]) if toward else "none moves toward it")
+                 + f" ({len(moves)} rows; " + (f"{', '.join(reach)} bracket(s) the reference's {ref}" if reach else
+                                               f"none brackets the reference's {ref}") + ")")
+    rows.append((f"3. The largest flowing cv: {REFERENCE_LIMIT.get(2.0)} at 2 mm, {REFERENCE_LIMIT.get(4.0)} at "
+                 "4 mm; little pressure dependence",
+                 "; ".join(fed3) or "not run", "; ".join(seg3),
+                 f"fed: {', '.join(v_fed) or '-'}; segment: {', '.join(v_seg) or '-'}", sens3))
+
+    # 4. the equivalent power-law slurry
+    fed4, fed_kr = [], []
+    for W in sorted({r["W_mm"] for r in fed}):
+        for cv in sorted({r["cv"] for r in fed if r["W_mm"] == W}):
+            sel = [r for r in fed if r["W_mm"] == W and r["cv"] == cv and r["seed"] == 1 and r["flowing"]]
+            if len({r["dp_Pa"] for r in sel}) < 3:
+                continue
+            tau = [W * 1e-3 * r["dp_Pa"] / (2 * REF_LENGTH) for r in sel]
+            fs = fit_power([6 * r["sand_velocity"] / (W * 1e-3) for r in sel], tau)
+            ff = fit_power([6 * r["fluid_velocity"] / (W * 1e-3) for r in sel], tau)
+            if fs and ff:
+                fed_kr.append(fs[0] / ff[0])
+                fed4.append(f"{W:g} mm cv {cv:g}: n' sand {fs[1]:.2f}, fluid {ff[1]:.2f}, K' sand / fluid "
+                            f"{fs[0] / ff[0]:.2f} ({len(sel)} pressures)")
+    seg4, trends = [], []
+    seg_kr = [v[0] / c.kn[(k[0], k[1], "fluid")][0] for k, v in c.kn.items()
+              if k[2] == "sand" and (k[0], k[1], "fluid") in c.kn]
+    def fails(kr):
+        return "-" if not kr else "agrees" if all(abs(x - 1) > 0.1 for x in kr) else "differs"
+    for W in c.Ws:
+        pts = sorted((k[1], v[1]) for k, v in c.kn.items() if k[0] == W and k[2] == "sand")
+        if len(pts) >= 3:
+            sl = np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)[0]
+            trends.append(sl)
+            seg4.append(f"{W:g} mm: n' (sand) {pts[0][1]:.2f} at cv {pts[0][0]:g} to {pts[-1][1]:.2f} at "
+                        f"{pts[-1][0]:g} ({sl:+.2f} per unit cv)")
+    rows.append(("4. One equivalent power-law slurry (K', n') fails; n' falls with cv, changing near 0.3",
+                 ("; ".join(fed4) + ": one cv flows at 3 pressures or more, so no trend with cv")
+                 if fed4 else "no cv flows at 3 pressures or more",
+                 "; ".join(seg4) or "-",
+                 f"one slurry fails (K' of sand and fluid more than 10 % apart): fed {fails(fed_kr)}, segment "
+                 f"{fails(seg_kr)}; n' falls with cv: "
+                 + ("segment " + ("agrees" if trends and all(t < 0 for t in trends) else "differs")
+                    + "; fed not measurable" if trends else "not measurable"),
+                 "not varied"))
+
+    # 5. lubrication
+    clog_on = sum(1 for on, off in c.pairs if on["ok"] and on["clogged"] == "yes")
+    clog_off = sum(1 for on, off in c.pairs if off["ok"] and off["clogged"] == "yes")
+    T = [on["granular_temperature"] / off["granular_temperature"] for on, off in c.pairs
+         if on["ok"] and off["ok"] and math.isfinite(on["granular_temperature"])
+         and math.isfinite(off["granular_temperature"]) and off["granular_temperature"] > 0]
+    seg5 = (f"{len(c.pairs)} on/off pairs: clogged {clog_on} on, {clog_off} off; granular temperature on/off "
+            f"median {np.median(T):.2f}" if c.pairs and T else "no pairs")
+    sens5 = "not run"
+    if table:
+        off = [row for row in table if "lubrication off" in row["label"]]
+        if off:
+            lo_, b_ = off[0]["lim"], base["lim"]
+            sens5 = (f"lubrication off: the segment's last flowing / first not flowing cv {fmt(lo_['lo'])} / "
+                     f"{fmt(lo_['first'])} against {fmt(b_['lo'])} / {fmt(b_['first'])} with it"
+                     + (" (without lubrication it stops at a lower cv)" if limit_mid(lo_) < limit_mid(b_) else
+                        " (without lubrication it flows as dense or denser)")
+                     + f"; the ratio's change {SENS_DP[0]}-{SENS_DP[-1]} Pa {ratio_trend(off[0]['ratio']):+.2f} "
+                     f"against {ratio_trend(base['ratio']):+.2f}")
+    rows.append(("5. Lubrication enhances pack formation and lowers collision energy",
+                 "not run without lubrication", seg5,
+                 "segment: pack formation " + ("agrees" if clog_on > clog_off else "differs") + ", collision energy (proxy) "
+                 + ("agrees" if T and np.median(T) < 1 else "differs") + " (finding 5)", sens5))
+
+    L = ["## The findings at a glance", "",
+         "Each finding of the reference beside ours in the reference's protocol (sand fed into a full 0.5 m "
+         "channel: [protocol/REPORT.md](protocol/REPORT.md)) and in the periodic segments of this study, with "
+         "the verdict of each and the unknown of the reference that moves ours toward it "
+         "([sensitivity/REPORT.md](sensitivity/REPORT.md)). Computed from the three CSVs; the sections below "
+         "and the two reports give the figures behind each cell.", "",
+         "| finding (the reference) | ours: fed 0.5 m channel | ours: periodic segment | verdict | "
+         "the sensitivity that explains the difference |",
+         "| --- | --- | --- | --- | --- |"]
+    for r in rows:
+        L.append("| " + " | ".join(x.replace("|", "/") for x in r) + " |")
+    L.append("")
+    return L
 
 
 def feed_momentum(rows, seg_rows, exp_rows, w):
@@ -526,11 +778,10 @@ def report(rows, seg_rows, out, work, exp_rows=()):
     return 0
 
 
-def sensitivity_report(rows, out):
-    """The table: per unknown, the segment's clog limit at DP_LIMIT and the
-    ratio at cv 0.10 over SENS_DP, against the tutorial settings' row"""
+def sensitivity_table(rows):
+    """Per row of SENSITIVITY: its segment clog limit at DP_LIMIT (limits())
+    and its ratio at cv 0.10 by dp in SENS_DP, its cases and cost"""
     W = SENS_W * 1e3
-    ref = REFERENCE_LIMIT.get(W)
     table = []
     for i, (label, sets, levels) in enumerate(SENSITIVITY):
         rs = [r for r in rows if r["group"] == f"sens{i:02d}"]
@@ -545,19 +796,32 @@ def sensitivity_report(rows, out):
         sim = sum(r["sim_time_s"] for r in rs if r["ok"] and math.isfinite(r["sim_time_s"]))
         table.append(dict(label=label, sets=sets, levels=levels, lim=lim, ratio=ratio, cpu=cpu, sim=sim,
                           n=len(rs), failed=[r for r in rs if not r["ok"]]))
+    return table
+
+
+def limit_mid(lim):
+    """a limit as one number: midway between the last flowing and the first
+    non-flowing cv"""
+    if lim["lo"] is None or lim["first"] is None:
+        return math.nan
+    return 0.5 * (lim["lo"] + lim["first"])
+
+
+def ratio_trend(rt):
+    """the ratio's change from the lowest to the highest pressure of SENS_DP"""
+    a, b = rt.get(SENS_DP[0], (math.nan,))[0], rt.get(SENS_DP[-1], (math.nan,))[0]
+    return b - a
+
+
+def sensitivity_report(rows, out):
+    """The table: per unknown, the segment's clog limit at DP_LIMIT and the
+    ratio at cv 0.10 over SENS_DP, against the tutorial settings' row"""
+    W = SENS_W * 1e3
+    ref = REFERENCE_LIMIT.get(W)
+    table = sensitivity_table(rows)
     base = table[0]
     os.makedirs(out, exist_ok=True)
-
-    def mid(lim):
-        """the limit as one number: midway between the last flowing and the
-        first non-flowing cv"""
-        if lim["lo"] is None or lim["first"] is None:
-            return math.nan
-        return 0.5 * (lim["lo"] + lim["first"])
-
-    def trend(rt):
-        a, b = rt.get(SENS_DP[0], (math.nan,))[0], rt.get(SENS_DP[-1], (math.nan,))[0]
-        return b - a
+    mid, trend = limit_mid, ratio_trend
 
     L = report_head("Sensitivity: the reference's unknowns, one at a time", " -sensitivity", "-sensitivity")
     w = L.append
