@@ -249,7 +249,7 @@ slurry_case_test(killWhileWriting_restartable killWhileWriting/run -n 4)
 # The red team (tests/cases/redTeam/inputs, all: tests/cases/redTeam/run -j 2):
 # a fast representative subset, 0 bad and 0 poor
 slurry_case_test(redTeam_subset redTeam/run
-    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU|nuHuge|UInitialHuge|seedTimeNaN|restartStaleParticles|pimpleTypo|ddtSteadyState|functionObjectTypeTypo|deltaTBeyondEnd|timeFormatFixed|feedThroughCyclic)$")
+    "^(densityWord|contactDuplicate|nSubstepsExp|positionNaN|idAboveNextId|seedRegionTypo|gravityHuge|statisticsTypo|lubricationOff|channelStatsBadTolerance|recycleInletIsOutlet|gravityNaN|feedRampNegativeLater|deltaTTiny|thetaWithExplicit|nCorrectorsZero|latestTimeTruncatedU|nuHuge|UInitialHuge|seedTimeNaN|restartStaleParticles|pimpleTypo|ddtSteadyState|functionObjectTypeTypo|deltaTBeyondEnd|timeFormatFixed|feedThroughCyclic|interpolationSchemeTypo)$")
 # The red team of the parallel inputs (tests/cases/redTeam/parallelInputs,
 # mpirun -np 2 on the segment decomposed in two): the launch against
 # -parallel and the decomposition, stale processor meshes, one rank's bad

@@ -41,6 +41,7 @@ Description
 #include "parallelLaunch.H"
 #include "safeStderr.H"
 #include "casePath.H"
+#include "surfaceInterpolationScheme.H"
 
 #include <malloc.h>
 
@@ -96,6 +97,7 @@ int main(int argc, char *argv[])
     #include "checkProcessorMeshes.H"
     #include "checkProcessorFields.H"
     #include "checkPimple.H"
+    #include "checkSchemes.H"
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
