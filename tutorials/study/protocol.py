@@ -76,6 +76,20 @@ def limits(rows, kind, dp=DP_LIMIT):
     return out
 
 
+def end_limits(rows):
+    """(W mm, dp) -> limits() of the fed limit searches at the pressure
+    range's ends (FED_END_LIMITS): only where that search's cases (group
+    fedlimit) ran at dp"""
+    out = {}
+    for Wm, dp in FED_END_LIMITS:
+        searched = [r for r in rows if r["kind"] == "fed" and r.get("group") == "fedlimit"
+                    and r["dp_Pa"] == dp and abs(r["W_mm"] - 1e3 * Wm) < 1e-9]
+        le = limits(searched, "fed", dp).get(1e3 * Wm)
+        if le and le["cvs"]:
+            out[(1e3 * Wm, dp)] = le
+    return out
+
+
 def fed_cv_at(rows, W, cv, dp=DP_LIMIT):
     """mean fed cv of the main fed cases of W and set cv at dp"""
     v = [r["fed_cv"] for r in rows if r["kind"] == "fed" and r["W_mm"] == W and abs(r["cv"] - cv) < 1e-9
@@ -188,6 +202,27 @@ def segment_at(seg_rows, W, dp, cv):
     return math.nan
 
 
+def segment_sand_at_set_cv(seg_rows, W, dp, cv):
+    """the main grid's segment (seed 1) at the set cv: its sand velocity,
+    NaN if it does not flow"""
+    v = [r["sand_velocity"] for r in seg_rows if r["kind"] == "periodic" and r.get("group") == "grid"
+         and r["seed"] == 1 and r["lub"] and r["W_mm"] == W and r["dp_Pa"] == dp and abs(r["cv"] - cv) < 1e-9
+         and r["flowing"]]
+    return v[0] if v else math.nan
+
+
+def seed_spread(seg_rows):
+    """(median, count) of the segments' relative range of the sand velocity
+    between seeds at one setting ((NaN, 0) without repeated seeds; the
+    settings near the clog limit, where a seed may jam, widen the largest)"""
+    sets = {}
+    for r in seg_rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            sets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["sand_velocity"])
+    spreads = [(max(v) - min(v)) / np.mean(v) for v in sets.values() if len(v) >= 2 and np.mean(v) > 0]
+    return (float(np.median(spreads)), len(spreads)) if spreads else (math.nan, 0)
+
+
 def segment_ratios(seg_rows, W, dp):
     """(cv, sand/fluid ratio) of the main grid's flowing segments (seed 1)"""
     return sorted((r["cv"], r["ratio"]) for r in seg_rows
@@ -271,10 +306,11 @@ def findings_summary(c, fed_rows, sens_rows):
         if pairs:
             sparts.append(f"{W:g} mm: mean slopes sand {np.mean([a[1] for a, _ in pairs]):.2f}, fluid "
                           f"{np.mean([b[1] for _, b in pairs]):.2f} over {len(pairs)} pressures")
+    def v1(fl, fits):
+        return ("not run" if not fl else slopes_verdict(fits) if all(r["ratio"] < 1 for r in fl) else "differs")
     rows.append(("1. Sand slower than the fluid; both velocities fall with cv as power laws (parallel lines)",
                  "; ".join([fed_txt] + parts), "; ".join([seg_txt] + sparts),
-                 f"fed: {slopes_verdict(fits_fed) if fed_fl and all(r['ratio'] < 1 for r in fed_fl) else 'differs'}"
-                 f"; segment: {slopes_verdict(fits_seg) if seg_fl and all(r['ratio'] < 1 for r in seg_fl) else 'differs'}",
+                 f"fed: {v1(fed_fl, fits_fed)}; segment: {v1(seg_fl, fits_seg)}",
                  "not varied (the table measures the limit and the ratio's trend); the knee near cv 0.2 is the "
                  "drag closure's switch (finding 1)"))
 
@@ -301,7 +337,7 @@ def findings_summary(c, fed_rows, sens_rows):
     if not_flowing:
         fed2 += " (not flowing at " + ", ".join(f"{d:g}" for d in not_flowing) + " Pa)"
     def verdict2(fall, rise, n):
-        return "no series" if not n else "agrees" if fall == n else "partly" if fall > n / 2 else "differs"
+        return "not run" if not n else "agrees" if fall == n else "partly" if fall > n / 2 else "differs"
     sens2 = "not run"
     if table:
         tr = [(row["label"], ratio_trend(row["ratio"])) for row in table if math.isfinite(ratio_trend(row["ratio"]))]
@@ -313,17 +349,14 @@ def findings_summary(c, fed_rows, sens_rows):
                      + ("none falls: no single unknown explains the difference" if not falls else
                         "it falls with " + ", ".join(t[0] for t in falls)))
     rows.append(("2. The sand/fluid ratio falls as pressure rises, then levels off",
-                 fed2 + f": falls beyond the noise ({noise:.3f}) in {f_fall}, rises in {f_rise} of {f_n}",
+                 (fed2 + f": falls beyond the noise ({noise:.3f}) in {f_fall}, rises in {f_rise} of {f_n}")
+                 if fed else "not run",
                  f"falls beyond the noise in {s_fall}, rises in {s_rise} of {s_n} (W, cv) series",
                  f"fed: {verdict2(f_fall, f_rise, f_n)}; segment: {verdict2(s_fall, s_rise, s_n)}", sens2))
 
     # 3. the clog limit
     fl = limits(fed_rows, "fed") if fed_rows else {}
-    ends = {}
-    for Wm, dp in FED_END_LIMITS:
-        le = limits(fed_rows, "fed", dp) if fed_rows else {}
-        if 1e3 * Wm in le:
-            ends[(1e3 * Wm, dp)] = le[1e3 * Wm]
+    ends = end_limits(fed_rows)
     fed3, seg3, v_fed, v_seg = [], [], [], []
     for W in c.Ws:
         ref = REFERENCE_LIMIT.get(W)
@@ -344,8 +377,9 @@ def findings_summary(c, fed_rows, sens_rows):
                     d = le["lo"] - lf["lo"]
                     # every tried cv flowing at dp: the limit there is a lower bound
                     bound = le["first"] is None
-                    verdict = ("agrees" if abs(d) <= 0.05 and not bound else
-                               "differs" if d > 0.05 or not bound else "undecided: a lower bound below it")
+                    verdict = ("differs" if d > 0.05 else
+                               ("agrees so far (a lower bound)" if bound else "agrees") if d >= -0.05 else
+                               "undecided: a lower bound below it" if bound else "differs")
                     v_fed.append(f"pressure dependence {W:g} mm {DP_LIMIT}-{dp:g} Pa {'>= ' if bound else ''}"
                                  f"{d:+.2f} in cv: {verdict}")
         Lm = c.limits.get(W)
@@ -360,7 +394,8 @@ def findings_summary(c, fed_rows, sens_rows):
         ref = REFERENCE_LIMIT.get(SENS_W * 1e3)
         b = limit_mid(base["lim"])
         moves = [(row["label"], limit_mid(row["lim"])) for row in table[1:] if math.isfinite(limit_mid(row["lim"]))]
-        toward = sorted([m for m in moves if abs(m[1] - ref) < abs(b - ref)], key=lambda m: abs(m[1] - ref))
+        toward = (sorted([m for m in moves if abs(m[1] - ref) < abs(b - ref)], key=lambda m: abs(m[1] - ref))
+                  if math.isfinite(b) else [])
         lims = {row["label"]: row["lim"] for row in table}
         def bracket(lab):
             lm = lims[lab]
@@ -368,8 +403,9 @@ def findings_summary(c, fed_rows, sens_rows):
         reach = [lab for lab, lm in lims.items() if lm["lo"] is not None and lm["first"] is not None
                  and lm["lo"] - 1e-9 <= ref <= lm["first"] + 1e-9]
         sens3 = (f"the {SENS_W * 1e3:g} mm segment's last flowing / first not flowing cv: {bracket(base['label'])} "
-                 "with the tutorial settings; nearest the reference: "
-                 + ("; ".join(f"{lab} {bracket(lab)}" for lab, _ in toward[:3]) if toward else "none moves toward it")
+                 "with the tutorial settings (a cv flows when more than half its seeds do); nearest the reference: "
+                 + ("; ".join(f"{lab} {bracket(lab)}" for lab, _ in toward[:3]) if toward else
+                    "none moves toward it" if math.isfinite(b) else "the tutorial settings' row has no bracket")
                  + f" ({len(moves)} rows; " + (f"{', '.join(reach)} bracket(s) the reference's {ref}" if reach else
                                                f"none brackets the reference's {ref}") + ")")
     rows.append((f"3. The largest flowing cv: {REFERENCE_LIMIT.get(2.0)} at 2 mm, {REFERENCE_LIMIT.get(4.0)} at "
@@ -419,8 +455,12 @@ def findings_summary(c, fed_rows, sens_rows):
     T = [on["granular_temperature"] / off["granular_temperature"] for on, off in c.pairs
          if on["ok"] and off["ok"] and math.isfinite(on["granular_temperature"])
          and math.isfinite(off["granular_temperature"]) and off["granular_temperature"] > 0]
-    seg5 = (f"{len(c.pairs)} on/off pairs: clogged {clog_on} on, {clog_off} off; granular temperature on/off "
-            f"median {np.median(T):.2f}" if c.pairs and T else "no pairs")
+    dz = [on["coordination_pp"] - off["coordination_pp"] for on, off in c.pairs if on["ok"] and off["ok"]]
+    seg5 = (f"{len(c.pairs)} on/off pairs: clogged {clog_on} on, {clog_off} off; contacts per grain on - off mean "
+            f"{np.mean(dz):+.2f}; granular temperature on/off median {np.median(T):.2f}" if c.pairs and T and dz
+            else "no pairs")
+    more_pack = bool(dz) and (np.mean(dz) > 0 or clog_on > clog_off)   # finding 5's rule
+    weak = abs(clog_on - clog_off) <= 1 and not (dz and np.mean(dz) > 0.1)
     sens5 = "not run"
     if table:
         off = [row for row in table if "lubrication off" in row["label"]]
@@ -428,13 +468,16 @@ def findings_summary(c, fed_rows, sens_rows):
             lo_, b_ = off[0]["lim"], base["lim"]
             sens5 = (f"lubrication off: the segment's last flowing / first not flowing cv {fmt(lo_['lo'])} / "
                      f"{fmt(lo_['first'])} against {fmt(b_['lo'])} / {fmt(b_['first'])} with it"
-                     + (" (without lubrication it stops at a lower cv)" if limit_mid(lo_) < limit_mid(b_) else
+                     + ("" if not (math.isfinite(limit_mid(lo_)) and math.isfinite(limit_mid(b_))) else
+                        " (without lubrication it stops at a lower cv)" if limit_mid(lo_) < limit_mid(b_) else
                         " (without lubrication it flows as dense or denser)")
                      + f"; the ratio's change {SENS_DP[0]}-{SENS_DP[-1]} Pa {ratio_trend(off[0]['ratio']):+.2f} "
                      f"against {ratio_trend(base['ratio']):+.2f}")
     rows.append(("5. Lubrication enhances pack formation and lowers collision energy",
                  "not run without lubrication", seg5,
-                 "segment: pack formation " + ("agrees" if clog_on > clog_off else "differs") + ", collision energy (proxy) "
+                 "segment: pack formation " + ("not run" if not dz else ("agrees" if more_pack else "differs")
+                                               + (" (weakly: a single clog or a contact change under 0.1 per grain "
+                                                  "decides it)" if weak else "")) + ", collision energy (proxy) "
                  + ("agrees" if T and np.median(T) < 1 else "differs") + " (finding 5)", sens5))
 
     L = ["## The findings at a glance", "",
@@ -461,15 +504,16 @@ def feed_momentum(rows, seg_rows, exp_rows, w):
         if not (f["kind"] == "fed" and f["seed"] == 1 and abs(f["cv"] - FED_DP_CV) < 1e-9 and f["ok"]
                 and main_case(f) and f["flowing"]):
             continue
+        # flowing or intermittent (a moving channel whose velocity is measured); not a clog or a stop
         e = [r for r in exp_rows if r["W_mm"] == f["W_mm"] and r["dp_Pa"] == f["dp_Pa"]
-             and abs(r["cv"] - FED_DP_CV) < 1e-9 and r["ok"]]
+             and abs(r["cv"] - FED_DP_CV) < 1e-9 and r["ok"] and r["flow_state"] in ("flowing", "intermittent")]
         pairs.append((f, e[0] if e else None))
     if not pairs:
         return
     w("## Why the fed channel is slower than the segment")
     w("")
-    w(f"At the same set cv {FED_DP_CV:g} and dp, the fed channel's sand is slower than the segment's at high "
-      "pressure and in the 4 mm channel (the table above). Two differences of the protocols account for it:")
+    w(f"At the same set cv {FED_DP_CV:g} and dp the fed channel's sand moves at another speed than the segment's "
+      "(the table above). Two differences of the protocols are candidates, tested below:")
     w("")
     w("- **The cv the channel holds.** The fed channel holds more sand than it is fed (cv in window, above), "
       "and velocities fall with cv. `segment at held cv`: the main grid's segments (seed 1) at the same W and "
@@ -486,19 +530,28 @@ def feed_momentum(rows, seg_rows, exp_rows, w):
       "segment at held cv | feed share of dp | expected | fed vs expected |")
     w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     other = []   # another state in the segment: its sand/fluid ratio differs by more than 0.05
+    explained = []   # fed against expected, where both are in one state
     for f, _ in pairs:
         W, dp = f["W_mm"], f["dp_Pa"]
-        s10 = segment_at(seg_rows, W, dp, FED_DP_CV)
+        s10 = segment_sand_at_set_cv(seg_rows, W, dp, FED_DP_CV)
         r10 = segment_ratio(seg_rows, W, dp, FED_DP_CV)
         if abs(f["ratio"] - r10) > 0.05:
             other.append((f, r10))
         sh = segment_at(seg_rows, W, dp, f["cv_measured"])
         share = RHO_SAND * f["fed_cv"] * f["fluid_velocity"] * f["sand_velocity"] / dp
         expected = sh * (1 - share)
+        if abs(f["ratio"] - r10) <= 0.05 and math.isfinite(expected):
+            explained.append(f["sand_velocity"] / expected - 1)
         w(f"| {W:g} | {dp:g} | {fmt(f['sand_velocity'])} | {fmt(f['ratio'])} | {fmt(f['cv_measured'])} | "
           f"{fmt(s10)} | {fmt(r10)} | {pct(f['sand_velocity'] / s10 - 1)} | {fmt(sh)} | {100 * share:.0f} % | "
           f"{fmt(expected)} | {pct(f['sand_velocity'] / expected - 1)} |")
     w("")
+    if explained:
+        w(f"Where fed channel and segment are in one state, the two together give the fed channel's sand within "
+          f"{pct(min(explained))} to {pct(max(explained))} of the expected velocity"
+          + (": they account for the difference." if max(abs(x) for x in explained) <= 0.05 else
+             ": more than 5 % is left that they do not account for.") )
+        w("")
     for f, r10 in other:
         w(f"At {f['W_mm']:g} mm and {f['dp_Pa']:g} Pa the two are in different states, not at different costs: "
           f"the segment's sand/fluid ratio is {fmt(r10)} against the fed channel's {fmt(f['ratio'])}. The "
@@ -527,7 +580,7 @@ def feed_momentum(rows, seg_rows, exp_rows, w):
     skip = {(f["W_mm"], f["dp_Pa"]) for f, _ in other}
     for f, e in done:
         W, dp = f["W_mm"], f["dp_Pa"]
-        s10 = segment_at(seg_rows, W, dp, FED_DP_CV)
+        s10 = segment_sand_at_set_cv(seg_rows, W, dp, FED_DP_CV)
         sh = segment_at(seg_rows, W, dp, e["cv_measured"])
         vel = e["sets"].split("velocity+=")[-1].split(";")[0] if "velocity+=" in e["sets"] else "?"
         if (W, dp) not in skip and math.isfinite(sh):
@@ -539,13 +592,19 @@ def feed_momentum(rows, seg_rows, exp_rows, w):
     w("")
     if not gaps:
         return
+    spread, n_spread = seed_spread(seg_rows)
+    left = max(abs(x) for x in gaps)
     w(f"Fed without the feed's momentum cost, the channel's sand is within {pct(min(gaps))} to {pct(max(gaps))} "
       f"of the segment at the cv it holds, against {pct(min(before))} to {pct(max(before))} for the protocol's "
-      "cases at the set cv" + (" (the rows where both are in one state; " + ", ".join(f"{W:g} mm at {dp:g} Pa" for W, dp in
-                                sorted(skip)) + " left out, above)" if skip else "") + ". What is left is of the size of the segments' seed spread and window drift "
-      "(a few %) plus whatever the inlet's insertion zone and the first 0.1 m cost. The protocol keeps "
-      "`momentum fromFluid`: it is what a channel fed from a reservoir of sand at rest pays, and it keeps the "
-      "4 mm channel from running away (above); a segment cannot show that cost.")
+      "cases at the set cv" + (" (the rows where both are in one state; " + ", ".join(
+          f"{W:g} mm at {dp:g} Pa" for W, dp in sorted(skip)) + " left out, above)" if skip else "") + ". "
+      + (f"The segments' sand velocity varies between seeds by {100 * spread:.1f} % (the median over the "
+         f"{n_spread} settings with several seeds); what is "
+         + ("left is within twice that: noise, or the cost of the inlet's insertion zone and the first 0.1 m."
+            if left <= 2 * spread else "left is more than twice that: the two differences do not explain it all.")
+         if math.isfinite(spread) else "The segments have no repeated seeds to compare the rest with.")
+      + " The protocol keeps `momentum fromFluid`: it is what a channel fed from a reservoir of sand at rest "
+      "pays, and it keeps the 4 mm channel from running away (above); a segment cannot show that cost.")
     w("")
 
 
@@ -558,11 +617,9 @@ def report(rows, seg_rows, out, work, exp_rows=()):
     # the fed limits at the pressure range's ends (FED_END_LIMITS), and the
     # segments' at the same pressure (the main study's grid: seed 1)
     ends, seg_ends = {}, {}
-    for Wm, dp in FED_END_LIMITS:
-        le = limits(rows, "fed", dp)
-        if 1e3 * Wm in le:
-            ends.setdefault(dp, {})[1e3 * Wm] = le[1e3 * Wm]
-            seg_ends.setdefault(dp, limits(seg_rows, "periodic", dp))
+    for (W, dp), le in end_limits(rows).items():
+        ends.setdefault(dp, {})[W] = le
+        seg_ends.setdefault(dp, limits(seg_rows, "periodic", dp))
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
     fig_limit(fed, seg, rows, out, ends)
     fig_dp(rows, seg_rows, out)

@@ -7,7 +7,8 @@ Description
     OpenFOAM v1912 stops on an unknown one with "FOAM FATAL ERROR" and no
     message (surfaceInterpolationScheme::New), at the first use. Checked
     here: every entry of interpolationSchemes, and the interpolation named
-    after "Gauss" in divSchemes and laplacianSchemes, against the names of
+    after "Gauss" in gradSchemes, divSchemes and laplacianSchemes (also
+    inside cellLimited and other wrappers), against the names of
     OpenFOAM's selection tables; the error names the file, the entry, the
     value and the valid names.
 
@@ -24,6 +25,10 @@ Description
     addTable(surfaceInterpolationScheme<scalar>::MeshFluxConstructorTablePtr_);
     addTable(surfaceInterpolationScheme<vector>::MeshConstructorTablePtr_);
     addTable(surfaceInterpolationScheme<vector>::MeshFluxConstructorTablePtr_);
+    addTable(surfaceInterpolationScheme<symmTensor>::MeshConstructorTablePtr_);
+    addTable(surfaceInterpolationScheme<symmTensor>::MeshFluxConstructorTablePtr_);
+    addTable(surfaceInterpolationScheme<tensor>::MeshConstructorTablePtr_);
+    addTable(surfaceInterpolationScheme<tensor>::MeshFluxConstructorTablePtr_);
 
     const dictionary& schemes = mesh.schemesDict();
     // Token k of entry key of sub-dictionary sub, when it is a word: an
@@ -52,7 +57,7 @@ Description
             check("interpolationSchemes", e.keyword(), is, 0);
         }
     }
-    for (const word sub : {"divSchemes", "laplacianSchemes"})
+    for (const word sub : {"gradSchemes", "divSchemes", "laplacianSchemes"})
     {
         if (!schemes.isDict(sub)) continue;
         for (const entry& e : schemes.subDict(sub))

@@ -400,6 +400,7 @@ public:
             c.cellOfId_[id] = a.cell;
             c.KOfId_[id] = a.K;
             c.uFluidOfId_[id] = a.uFluid;
+            c.tetOfId_[id] = -1;
             c.coupling_->kept(id, c.KOfId_.size());
         }
         migration.arrivingHistory.assign(arrivingHistory.begin(), arrivingHistory.end());

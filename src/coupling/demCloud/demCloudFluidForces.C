@@ -51,16 +51,29 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
         return mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
             && w[0] + w[1] + w[2] < 1 + tol;
     };
-    // The hint first: a point strictly inside one tetrahedron gives the
-    // same value whichever is tried first; on a face the two tetrahedra's
-    // values agree to rounding (cellPoint is continuous in the cell)
-    if (tetHint >= 0 && tetHint < tets.size() && holds(tets[tetHint]))
+    // The hint first, taken only where it gives the tetrahedron the search
+    // below would: in a convex cell its tetrahedra do not overlap, so a
+    // point inside one by a margin of 1e-9 in every barycentric coordinate
+    // (1e6 times tol) is outside every other by more than tol, unless two
+    // neighbouring tetrahedra's heights differ a million-fold. The result
+    // does not depend on the hint (restarts and parallel runs, where it
+    // starts afresh, stay bitwise the same)
+    if (tetHint >= 0 && tetHint < tets.size() && convexCell_[c])
     {
-        return cellPoint->interpolate(w, tets[tetHint]);
+        constexpr scalar margin = 1e-9;
+        const scalar det = tets[tetHint].tet(mesh_).pointToBarycentric(x, w);
+        if
+        (
+            mag(det/V) > tol && w[0] > margin && w[1] > margin && w[2] > margin
+         && w[0] + w[1] + w[2] < 1 - margin
+        )
+        {
+            return cellPoint->interpolate(w, tets[tetHint]);
+        }
     }
     forAll(tets, k)
     {
-        if (k != tetHint && holds(tets[k]))
+        if (holds(tets[k]))
         {
             tetHint = k;
             return cellPoint->interpolate(w, tets[k]);

@@ -146,6 +146,7 @@ void Foam::slurry::demCloudImpl<Dim>::addParticle
     system_->addParticle(id, toDem(xp), toDem(vp), radius, apparentRadiusRatio_*radius, density_);
     cellOfId_[id] = locate(xp, -1);
     KOfId_[id] = 0;  // it took no part in the last advance
+    tetOfId_[id] = -1;
     coupling_->added(id, KOfId_.size());
 }
 
