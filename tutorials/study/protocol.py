@@ -377,10 +377,10 @@ def findings_summary(c, fed_rows, sens_rows):
                     d = le["lo"] - lf["lo"]
                     # every tried cv flowing at dp: the limit there is a lower bound
                     bound = le["first"] is None
-                    verdict = ("differs" if d > 0.05 else
-                               ("agrees so far (a lower bound)" if bound else "agrees") if d >= -0.05 else
+                    verdict = ("differs" if d > 0.05 + 1e-9 else     # (cv grid steps of 0.05, as decimals)
+                               ("agrees so far (a lower bound)" if bound else "agrees") if d >= -0.05 - 1e-9 else
                                "undecided: a lower bound below it" if bound else "differs")
-                    v_fed.append(f"pressure dependence {W:g} mm {DP_LIMIT}-{dp:g} Pa {'>= ' if bound else ''}"
+                    v_fed.append(f"pressure dependence {W:g} mm {DP_LIMIT}-{dp:g} Pa (most seeds) {'>= ' if bound else ''}"
                                  f"{d:+.2f} in cv: {verdict}")
         Lm = c.limits.get(W)
         if Lm:
