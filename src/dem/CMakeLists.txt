@@ -19,6 +19,7 @@ add_library(slurryDem STATIC
     src/neighbours/NeighbourList.cpp
     src/system/TimeStepGuard.cpp
     src/system/System.cpp
+    src/system/SystemDecomposition.cpp
     src/system/FreeFlight.cpp
     src/system/ForceKernels.cpp
     src/system/SystemState.cpp

@@ -75,6 +75,25 @@ def base_rows(rows, W, seed=1.0):
             and r["seed"] == seed]
 
 
+def seed_groups(rows):
+    """(W, dp, cv) -> the flowing periodic cases with lubrication at that
+    setting, every seed"""
+    groups = {}
+    for r in rows:
+        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
+            groups.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r)
+    return groups
+
+
+def ratio_noise(rows):
+    """(noise, measured): the sand/fluid ratio's largest range between
+    seeds at one setting, at least 0.01; measured False without repeated
+    seeds (then 0.01)"""
+    ranges = [max(r["ratio"] for r in v) - min(r["ratio"] for r in v)
+              for v in seed_groups(rows).values() if len(v) >= 2]
+    return max(max(ranges) if ranges else 0.0, 0.01), bool(ranges)
+
+
 def fit_power(x, y):
     """y = A x^b in log-log: (A, b, R^2) or None"""
     x, y = np.asarray(x, float), np.asarray(y, float)
@@ -605,13 +624,7 @@ def finding_ratio(c, w):
     w("| W mm | cv | ratio at each dp (Pa) | change lowest to highest dp | change over the last two dp |")
     w("| --- | --- | --- | --- | --- |")
     sens = {}
-    # noise of the ratio: its largest range between seeds at one setting
-    seedsets = {}
-    for r in rows:
-        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
-            seedsets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["ratio"])
-    ranges = [max(v) - min(v) for v in seedsets.values() if len(v) >= 2]
-    noise = max(max(ranges) if ranges else 0.0, 0.01)
+    noise, measured = ratio_noise(rows)
     falling = rising = flat = levelling = total = 0
     for W in Ws:
         rs = [r for r in base_rows(rows, W) if r["flowing"]]
@@ -633,7 +646,7 @@ def finding_ratio(c, w):
     w("")
     if total:
         w(f"- Noise of the ratio: {noise:.3f} (the largest range between seeds at one setting"
-          + ("" if ranges else "; no repeated seeds, 0.01 assumed") + "). Over the pressure range the ratio "
+          + ("" if measured else "; no repeated seeds, 0.01 assumed") + "). Over the pressure range the ratio "
           f"falls by more than that in {falling} of {total} (W, cv) series, rises in {rising}, stays within it in "
           f"{flat}; falls and then levels off in {levelling}.")
         for W in Ws:
@@ -985,11 +998,7 @@ def cost_and_limits(c, w):
       "(`-rerun-other-builds`).")
     w("- Two cells across overestimate the fluid velocity by about 56 % and the sand by about 11 % against 8 cells "
       "(tests/benchmarks/pareto); the reference used two cells, so the comparison is like for like, not converged.")
-    groups = {}
-    for r in rows:
-        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
-            groups.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r)
-    multi = {k: v for k, v in groups.items() if len(v) >= 2}
+    multi = {k: v for k, v in seed_groups(rows).items() if len(v) >= 2}
     if multi:
         w("- Seed-to-seed spread, measured where several seeds flowed (the grid has one seed per point):")
         w("")

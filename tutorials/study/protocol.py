@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.environ.get("SLURRY_PROJECT_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
 sys.path.insert(0, HERE)
-from analyse import REFERENCE_LIMIT, REF_LENGTH, fit_power, fmt, load, pct  # noqa: E402
+from analyse import REFERENCE_LIMIT, REF_LENGTH, fit_power, fmt, load, pct, ratio_noise, seed_groups  # noqa: E402
 from study import (DP_GRID, DP_LIMIT, FED_CV_GRID, FED_DP_CV, FED_HOLD, FED_OUTLET,  # noqa: E402
                    FED_END_LIMITS, FED_PACK_VELOCITY, FED_SETS, FED_RUNAWAY, FED_WIDTHS, FED_SHORT, FED_WINDOW, clear_water_velocity, SENS_CV_GRID, SENS_DP, SENS_W, SENSITIVITY, fed_end_time)
 
@@ -190,12 +190,16 @@ def space_time(rows, work, out):
 RHO_SAND = 2650.0   # the tutorials' grain density [kg/m3]
 
 
+def grid_segments(seg_rows, W, dp):
+    """the main grid's flowing segments (seed 1, lubrication on) at W, dp"""
+    return [r for r in seg_rows if r["kind"] == "periodic" and r.get("group") == "grid" and r["seed"] == 1
+            and r["lub"] and r["W_mm"] == W and r["dp_Pa"] == dp and r["flowing"]]
+
+
 def segment_at(seg_rows, W, dp, cv):
     """the segment's sand velocity at W, dp (seed 1, the main grid),
     linear in cv between the grid's two flowing cvs around cv"""
-    pts = sorted((r["cv_measured"], r["sand_velocity"]) for r in seg_rows
-                 if r["kind"] == "periodic" and r.get("group") == "grid" and r["seed"] == 1 and r["lub"]
-                 and r["W_mm"] == W and r["dp_Pa"] == dp and r["flowing"])
+    pts = sorted((r["cv_measured"], r["sand_velocity"]) for r in grid_segments(seg_rows, W, dp))
     for (c0, u0), (c1, u1) in zip(pts, pts[1:]):
         if c0 <= cv <= c1:
             return u0 + (u1 - u0) * (cv - c0) / (c1 - c0)
@@ -205,9 +209,7 @@ def segment_at(seg_rows, W, dp, cv):
 def segment_sand_at_set_cv(seg_rows, W, dp, cv):
     """the main grid's segment (seed 1) at the set cv: its sand velocity,
     NaN if it does not flow"""
-    v = [r["sand_velocity"] for r in seg_rows if r["kind"] == "periodic" and r.get("group") == "grid"
-         and r["seed"] == 1 and r["lub"] and r["W_mm"] == W and r["dp_Pa"] == dp and abs(r["cv"] - cv) < 1e-9
-         and r["flowing"]]
+    v = [r["sand_velocity"] for r in grid_segments(seg_rows, W, dp) if abs(r["cv"] - cv) < 1e-9]
     return v[0] if v else math.nan
 
 
@@ -215,19 +217,14 @@ def seed_spread(seg_rows):
     """(median, count) of the segments' relative range of the sand velocity
     between seeds at one setting ((NaN, 0) without repeated seeds; the
     settings near the clog limit, where a seed may jam, widen the largest)"""
-    sets = {}
-    for r in seg_rows:
-        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
-            sets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["sand_velocity"])
-    spreads = [(max(v) - min(v)) / np.mean(v) for v in sets.values() if len(v) >= 2 and np.mean(v) > 0]
+    sets = [[r["sand_velocity"] for r in v] for v in seed_groups(seg_rows).values()]
+    spreads = [(max(v) - min(v)) / np.mean(v) for v in sets if len(v) >= 2 and np.mean(v) > 0]
     return (float(np.median(spreads)), len(spreads)) if spreads else (math.nan, 0)
 
 
 def segment_ratios(seg_rows, W, dp):
     """(cv, sand/fluid ratio) of the main grid's flowing segments (seed 1)"""
-    return sorted((r["cv"], r["ratio"]) for r in seg_rows
-                  if r["kind"] == "periodic" and r.get("group") == "grid" and r["seed"] == 1 and r["lub"]
-                  and r["W_mm"] == W and r["dp_Pa"] == dp and r["flowing"])
+    return sorted((r["cv"], r["ratio"]) for r in grid_segments(seg_rows, W, dp))
 
 
 def segment_ratio(seg_rows, W, dp, cv):
@@ -237,17 +234,6 @@ def segment_ratio(seg_rows, W, dp, cv):
 
 
 # ------------------------------------------------------ the findings at a glance
-
-def ratio_noise(seg_rows):
-    """the segments' ratio noise: the largest range between seeds at one
-    setting (finding 2's), at least 0.01"""
-    sets = {}
-    for r in seg_rows:
-        if r["kind"] == "periodic" and r["lub"] and r["flowing"]:
-            sets.setdefault((r["W_mm"], r["dp_Pa"], r["cv"]), []).append(r["ratio"])
-    ranges = [max(v) - min(v) for v in sets.values() if len(v) >= 2]
-    return max(max(ranges) if ranges else 0.0, 0.01)
-
 
 def slopes_verdict(items):
     """finding 1's rule over (sand slope, fluid slope, sand R2, fluid R2)
@@ -272,7 +258,7 @@ def findings_summary(c, fed_rows, sens_rows):
     fed = [r for r in fed_rows if r["kind"] == "fed" and r["ok"] and main_case(r)]
     table = sensitivity_table(sens_rows) if sens_rows else []
     base = table[0] if table else None
-    noise = ratio_noise(c.rows)
+    noise = ratio_noise(c.rows)[0]   # finding 2's
     rows = []
 
     # 1. sand slower; velocities against cv as parallel power laws

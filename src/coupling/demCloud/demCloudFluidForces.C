@@ -45,11 +45,13 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
     const scalar V = mesh_.cellVolumes()[c];
     const scalar tol = cellPointWeight::tol;
     barycentric w;
-    const auto holds = [&](const tetIndices& t)
+    // t holds x with every barycentric coordinate above -slack (OpenFOAM's
+    // test with slack tol)
+    const auto holds = [&](const tetIndices& t, const scalar slack)
     {
         const scalar det = t.tet(mesh_).pointToBarycentric(x, w);
-        return mag(det/V) > tol && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
-            && w[0] + w[1] + w[2] < 1 + tol;
+        return mag(det/V) > tol && w[0] + slack > 0 && w[1] + slack > 0 && w[2] + slack > 0
+            && w[0] + w[1] + w[2] < 1 + slack;
     };
     // The hint first, taken only where it gives the tetrahedron the search
     // below would: in a convex cell its tetrahedra do not overlap, so a
@@ -58,22 +60,14 @@ Foam::vector Foam::slurry::demCloudImpl<Dim>::interpolateU
     // neighbouring tetrahedra's heights differ a million-fold. The result
     // does not depend on the hint (restarts and parallel runs, where it
     // starts afresh, stay bitwise the same)
-    if (tetHint >= 0 && tetHint < tets.size() && convexCell_[c])
+    constexpr scalar margin = 1e-9;
+    if (tetHint >= 0 && tetHint < tets.size() && convexCell_[c] && holds(tets[tetHint], -margin))
     {
-        constexpr scalar margin = 1e-9;
-        const scalar det = tets[tetHint].tet(mesh_).pointToBarycentric(x, w);
-        if
-        (
-            mag(det/V) > tol && w[0] > margin && w[1] > margin && w[2] > margin
-         && w[0] + w[1] + w[2] < 1 - margin
-        )
-        {
-            return cellPoint->interpolate(w, tets[tetHint]);
-        }
+        return cellPoint->interpolate(w, tets[tetHint]);
     }
     forAll(tets, k)
     {
-        if (holds(tets[k]))
+        if (holds(tets[k], tol))
         {
             tetHint = k;
             return cellPoint->interpolate(w, tets[k]);

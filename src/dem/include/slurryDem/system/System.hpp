@@ -274,6 +274,9 @@ private:
     void eraseMarked(const std::vector<char>& remove);
     // Appends an owned particle (before the ghosts, if any)
     Index insertOwned();
+    // A new slot k (owned or ghost) starts with no force, torque or fluid
+    // coupling state
+    void clearForces(std::size_t k);
     void dropGhosts();
     void appendGhost(const GhostParticle<Dim>& ghost);
     // Ghost states from the exchange (substeps without a rebuild)
