@@ -271,7 +271,10 @@ slurry_case_test(killWhileWriting_purgeWrite killWhileWriting/run -n 3 -p 1)
 slurry_case_test(tutorial_channel2mm_short tutorials/run -c channel2mm)
 slurry_case_test(tutorial_channel4mm_short tutorials/run -c channel4mm)
 slurry_case_test(tutorial_channel2mmFeed_short tutorials/run -c channel2mmFeed)
+# the main job's parallel path (Allrun -np 2: decomposePar, mpirun, reconstructPar)
+slurry_case_test(tutorial_channel4mm_short_np2 tutorials/run -c channel4mm -n 2)
 set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short tutorial_channel2mmFeed_short
+    tutorial_channel4mm_short_np2
     PROPERTIES LABELS "case;tutorial")
 
 # Where methods fail (issue 9): each provocation finishes finite or stops
