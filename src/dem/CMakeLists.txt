@@ -20,6 +20,7 @@ add_library(slurryDem STATIC
     src/system/TimeStepGuard.cpp
     src/system/System.cpp
     src/system/SystemDecomposition.cpp
+    src/system/SystemActiveList.cpp
     src/system/FreeFlight.cpp
     src/system/ForceKernels.cpp
     src/system/SystemState.cpp

@@ -18,6 +18,7 @@ add_executable(demUnitTests
     testWalls.cpp
     testDomainExchange.cpp
     testFreeFlight.cpp
+    testActiveList.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest Threads::Threads)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

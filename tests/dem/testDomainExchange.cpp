@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -345,6 +346,45 @@ void addGas(System<Dim>& system, int count, unsigned seed)
     }
 }
 
+// The gas of addGas split at x = 0 into two Systems joined by a
+// SplitExchange, each advanced on its own thread: each half starts with all
+// particles and keeps those it owns
+template <int Dim>
+struct SplitGas
+{
+    Hub<Dim> hub;
+    System<Dim> half0, half1;
+    System<Dim>* halves[2] = {&half0, &half1};
+    std::unique_ptr<SplitExchange<Dim>> exchange[2];
+
+    SplitGas(const SystemConfig<Dim>& config, int count) : half0(config), half1(config)
+    {
+        for (int r = 0; r < 2; ++r) {
+            addGas(*halves[r], count, 7);
+            std::vector<std::size_t> others;
+            for (std::size_t i = 0; i < halves[r]->size(); ++i)
+                if ((halves[r]->positions()[i][0] < 0.0 ? 0 : 1) != r) others.push_back(i);
+            halves[r]->removeParticles(others);
+        }
+        double largestApparent = 0;
+        for (System<Dim>* h : halves)
+            for (double r : h->apparentRadii()) largestApparent = std::max(largestApparent, r);
+        const double range = 2.0 * largestApparent + config.skin;
+        for (int r = 0; r < 2; ++r) {
+            exchange[r] = std::make_unique<SplitExchange<Dim>>(hub, r, config, range);
+            halves[r]->setDomainExchange(exchange[r].get());
+        }
+    }
+
+    void advance(double dtFluid, int substeps)
+    {
+        std::thread t0([&] { half0.advance(dtFluid, substeps); });
+        std::thread t1([&] { half1.advance(dtFluid, substeps); });
+        t0.join();
+        t1.join();
+    }
+};
+
 TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
 {
     constexpr int Dim = TypeParam::value;
@@ -355,31 +395,16 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
     const double dt = 0.3 * serial.criticalTimeStep().criticalStep;
     const int fluidSteps = 200, substeps = 100;
 
-    // Each half starts with all particles and keeps those it owns
-    double largestApparent = 0;
-    for (double r : serial.apparentRadii()) largestApparent = std::max(largestApparent, r);
-    const double range = 2.0 * largestApparent + config.skin;
-    Hub<Dim> hub;
-    System<Dim> half0(config), half1(config);
-    System<Dim>* halves[2] = {&half0, &half1};
-    for (int r = 0; r < 2; ++r) {
-        addGas(*halves[r], count, 7);
-        std::vector<std::size_t> others;
-        for (std::size_t i = 0; i < halves[r]->size(); ++i)
-            if ((halves[r]->positions()[i][0] < 0.0 ? 0 : 1) != r) others.push_back(i);
-        halves[r]->removeParticles(others);
-    }
-    SplitExchange<Dim> exchange0(hub, 0, config, range), exchange1(hub, 1, config, range);
-    half0.setDomainExchange(&exchange0);
-    half1.setDomainExchange(&exchange1);
+    SplitGas<Dim> split(config, count);
+    Hub<Dim>& hub = split.hub;
+    System<Dim>* (&halves)[2] = split.halves;
+    System<Dim>& half0 = split.half0;
+    System<Dim>& half1 = split.half1;
 
     double worstPosition = 0;
     for (int step = 0; step < fluidSteps; ++step) {
         serial.advance(substeps * dt, substeps);
-        std::thread t0([&] { half0.advance(substeps * dt, substeps); });
-        std::thread t1([&] { half1.advance(substeps * dt, substeps); });
-        t0.join();
-        t1.join();
+        split.advance(substeps * dt, substeps);
         ASSERT_EQ(half0.size() + half1.size(), std::size_t(count)) << "fluid step " << step;
         std::map<ParticleId, Vec<Dim>> where;
         for (System<Dim>* h : halves)
@@ -407,6 +432,37 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
     EXPECT_GT(serial.contactCounts().particleWall + serial.neighbourListBuilds(), 10u);
     std::printf("[ figures  ] %dD split: %ld migrations, worst position difference %.3g m\n", Dim,
                 hub.migrations, worstPosition);
+}
+
+// The split system with the neighbour list's active subset (the default)
+// against the split without it: bitwise the same positions, every fluid
+// step, although each process selects its own subset (pairs with a ghost
+// always in it) and the list's skin is twice the gas's.
+TYPED_TEST(DomainExchangeTest, splitSystemActiveSubsetIsBitwiseTheSame)
+{
+    constexpr int Dim = TypeParam::value;
+    const int count = 75, fluidSteps = 60, substeps = 100;
+    std::map<ParticleId, Vec<Dim>> positions[2];
+    std::size_t selections[2] = {0, 0};
+    for (int variant = 0; variant < 2; ++variant) {
+        SystemConfig<Dim> config = gasConfig<Dim>();
+        config.skin = 0.4 * a;
+        config.activeSkinSubsteps = variant == 0 ? 16.0 : 0.0;
+        SplitGas<Dim> split(config, count);
+        const double dt = 0.3 * split.half0.criticalTimeStep().criticalStep;
+        for (int step = 0; step < fluidSteps; ++step) split.advance(substeps * dt, substeps);
+        for (System<Dim>* h : split.halves) {
+            for (std::size_t i = 0; i < h->size(); ++i)
+                positions[variant][h->ids()[i]] = h->positions()[i];
+            selections[variant] += h->activeListSelections();
+        }
+    }
+    ASSERT_EQ(positions[0].size(), std::size_t(count));
+    ASSERT_EQ(positions[1].size(), std::size_t(count));
+    for (const auto& [id, x] : positions[1])
+        for (int k = 0; k < Dim; ++k) ASSERT_EQ(positions[0].at(id)[k], x[k]) << "particle " << id;
+    EXPECT_GT(selections[0], std::size_t(4 * fluidSteps)) << "selected within the advances";
+    EXPECT_EQ(selections[1], 0u);
 }
 
 } // namespace

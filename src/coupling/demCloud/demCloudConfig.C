@@ -21,6 +21,10 @@ void Foam::slurry::demCloudImpl<Dim>::buildConfig(dem::SystemConfig<Dim>& config
         {ar.lower, ar.upper, ar.lowerOpen, ar.upperOpen}, "lubrication reach R_I/R_T, 1 for none");
     config.rotation = d.onOff("rotation", true);
     config.skin = d.number("skin", 0, {0, 1, false, false}, "neighbour-list skin, m; 0 for automatic");
+    // The active subset of the list: the same results, 0 visits every
+    // listed pair at every substep
+    config.activeSkinSubsteps = d.number("activeSkinSubsteps", 16, {0, 1e4, false, false},
+        "active neighbour skin, in substeps of the fastest grain's motion; 0 for off");
     config.exactFreeFlight = d.onOff("exactFreeFlight", false);
     // Free flight skips substeps: with one substep or grains held fixed
     // there are none to skip, and it would be on in name only

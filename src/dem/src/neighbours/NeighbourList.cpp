@@ -295,6 +295,50 @@ void NeighbourList<Dim>::transferHistory(const NeighbourList& previous,
 }
 
 template <int Dim>
+void NeighbourList<Dim>::selectActive(const Particles<Dim>& particles,
+                                      const std::vector<double>& reachRadius,
+                                      const PeriodicBox<Dim>& box,
+                                      const std::vector<Wall<Dim>>& walls, double activeSkin,
+                                      std::size_t owned)
+{
+    using Traits = TangentialHistoryTraits<Dim>;
+    // A relative margin of 1e-9 on the squared cut-off: round-off in the
+    // moves and distances never drops a pair that reaches within the skin
+    constexpr double slack = 1.0 + 1e-9;
+    const std::size_t rows = pairStart.empty() ? 0 : pairStart.size() - 1;
+    const Vec<Dim>* x = particles.position.data();
+    const bool periodic = box.anyPeriodic();
+    activeStart.resize(rows + 1);
+    activeSlot.clear();
+    activeStart[0] = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+        const Vec<Dim> xi = x[i];
+        const double reachI = reachRadius[i] + activeSkin;
+        for (Index k = pairStart[i]; k < pairStart[i + 1]; ++k) {
+            const Index j = pairPartner[k];
+            Vec<Dim> d = xi - x[j];
+            if (periodic) d = box.minimumImage(d);
+            const double cutoff = reachI + reachRadius[j];
+            if (j >= owned || d.squaredNorm() < slack * cutoff * cutoff)
+                activeSlot.push_back(k);
+            else
+                pairHistory[k] = Traits::zero();
+        }
+        activeStart[i + 1] = Index(activeSlot.size());
+    }
+    activeWallSlot.clear();
+    for (std::size_t k = 0; k < wallParticle.size(); ++k) {
+        const Index i = wallParticle[k];
+        const double cutoff = reachRadius[i] + activeSkin;
+        if (periodic || (closestPoint(walls[wallIndex[k]], x[i]) - x[i]).squaredNorm() <
+                            slack * cutoff * cutoff)
+            activeWallSlot.push_back(Index(k));
+        else
+            wallHistory[k] = Traits::zero();
+    }
+}
+
+template <int Dim>
 std::size_t NeighbourList<Dim>::bytes() const
 {
     std::size_t total = 0;
@@ -306,6 +350,9 @@ std::size_t NeighbourList<Dim>::bytes() const
     add(wallIndex);
     add(wallHistory);
     add(referencePosition);
+    add(activeStart);
+    add(activeSlot);
+    add(activeWallSlot);
     add(cellStart_);
     add(cellMembers_);
     add(particleCell_);

@@ -25,8 +25,13 @@ public:
 
     void addContactForces(ForceContext<Dim>& context) const override
     {
-        addPairForces(context);
-        if (!context.walls.empty()) addWallForces(context);
+        if (context.active) {
+            addPairForces<true>(context);
+            if (!context.walls.empty()) addWallForces<true>(context);
+        } else {
+            addPairForces<false>(context);
+            if (!context.walls.empty()) addWallForces<false>(context);
+        }
     }
 
 private:
@@ -34,6 +39,9 @@ private:
     double pairLubricationMix_;
     static constexpr bool lubricated = decltype(Law::lubrication)::active;
 
+    // Active: the list's active slots only (the same pairs in the same
+    // order, less some out of reach)
+    template <bool Active>
     void addPairForces(ForceContext<Dim>& context) const
     {
         Particles<Dim>& p = context.particles;
@@ -51,10 +59,12 @@ private:
         Spin<Dim>* torque = p.torque.data();
         const Index* partner = list.pairPartner.data();
         auto* history = list.pairHistory.data();
+        const Index* rowStart = Active ? list.activeStart.data() : list.pairStart.data();
+        const Index* slot = list.activeSlot.data();
 
         const char* frozen = context.frozen;
         for (std::size_t i = 0; i < n; ++i) {
-            const Index begin = list.pairStart[i], end = list.pairStart[i + 1];
+            const Index begin = rowStart[i], end = rowStart[i + 1];
             if (begin == end || (frozen && frozen[i])) continue;
             // Particle i's data in locals: the stores to particle j's force
             // could otherwise alias them and force reloads.
@@ -63,7 +73,8 @@ private:
             const double ai = radius[i], reachI = reach[i], inverseMassI = inverseMass[i];
             Vec<Dim> forceI = Vec<Dim>::Zero();
             Spin<Dim> torqueI = SpinTraits<Dim>::zero();
-            for (Index k = begin; k < end; ++k) {
+            for (Index s = begin; s < end; ++s) {
+                const Index k = Active ? slot[s] : s;
                 const Index j = partner[k];
                 Vec<Dim> d = xi - x[j];
                 if (periodic) d = box.minimumImage(d);
@@ -108,11 +119,13 @@ private:
         }
     }
 
+    template <bool Active>
     void addWallForces(ForceContext<Dim>& context) const
     {
         Particles<Dim>& p = context.particles;
         NeighbourList<Dim>& list = context.neighbours;
-        const std::size_t pairs = list.wallParticle.size();
+        const std::size_t pairs = Active ? list.activeWallSlot.size() : list.wallParticle.size();
+        const Index* slot = list.activeWallSlot.data();
         // Between list builds particles drift past a periodic seam
         // unwrapped: walls (not imaged across seams) see them wrapped
         const bool periodic = context.box.anyPeriodic();
@@ -123,7 +136,8 @@ private:
         int used = 0;
         Index previousParticle = NeighbourList<Dim>::invalidIndex;
         const char* frozen = context.frozen;
-        for (std::size_t k = 0; k < pairs; ++k) {
+        for (std::size_t s = 0; s < pairs; ++s) {
+            const std::size_t k = Active ? slot[s] : s;
             const Index i = list.wallParticle[k];
             if (frozen && frozen[i]) continue;
             if (i != previousParticle) {

@@ -72,7 +72,7 @@ template <int Dim>
 void System<Dim>::chooseFlightSkin(double dtFluid)
 {
     // An automatic skin: twice (with 10 % room) the reach most particles
-    // make in one step, within [the usual quarter, one] apparent radius.
+    // make in one step, within [a quarter of, one] apparent radius.
     flightSkin_ = 0.0;
     if (config_.skin > 0.0 || size() == 0) return;
     const std::size_t n = size();

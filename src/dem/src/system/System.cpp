@@ -358,7 +358,8 @@ void System<Dim>::addContactForces(double dt)
                               box_,
                               config_.contact.roughnessRatio,
                               dt,
-                              flight_.engaged ? flight_.frozen.data() : nullptr};
+                              flight_.engaged ? flight_.frozen.data() : nullptr,
+                              active_.inUse};
     kernel_->addContactForces(context);
 }
 
@@ -432,6 +433,10 @@ double System<Dim>::kickDriftPass(double kickTime, double driftTime, bool resetF
     const Vector* start = flight_.start.data();
     const Vector* startVelocity = flight_.startVelocity.data();
     const double* budget = flight_.budget.data();
+    // The active subset's moves: since its selection
+    const bool active = active_.inUse;
+    const Vector* activeOffset = active_.offset.data();
+    double activeMoved2 = 0.0;
     bool exceeded = false;
     double moved2 = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -459,6 +464,8 @@ double System<Dim>::kickDriftPass(double kickTime, double driftTime, bool resetF
             Vector moved = p.position[i] - reference[i];
             if (periodic) moved = box_.minimumImage(moved);
             moved2 = std::max(moved2, moved.squaredNorm());
+            if (active)
+                activeMoved2 = std::max(activeMoved2, (moved - activeOffset[i]).squaredNorm());
             if constexpr (Flight) {
                 const Vector deviation = p.position[i] - start[i] - startVelocity[i] * elapsed;
                 exceeded = exceeded || deviation.squaredNorm() > budget[i];
@@ -470,6 +477,7 @@ double System<Dim>::kickDriftPass(double kickTime, double driftTime, bool resetF
         }
     }
     if (Flight) flight_.budgetExceeded = flight_.budgetExceeded || exceeded;
+    active_.moved2 = activeMoved2;
     return moved2;
 }
 
@@ -522,6 +530,10 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
         rebuild();
     if (particles_.hasFluidForces()) prepareDragKicks(dt);
     prepareBodyForces();
+    // Not with free flight: frozen particles jump to their exact state
+    // when released, untracked by kickDrift
+    if (!flight) chooseActiveSkin(dt);
+    selectActive();
     if (!forcesValid_) {
         computeForces(0.0); // evaluate only: the history must not advance
         forcesValid_ = true;
@@ -558,6 +570,8 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
         // re-sorted (and, distributed, particles arrived with their drag)
         if (rebuildNow && particles_.hasFluidForces()) prepareDragKicks(dt);
         if (rebuildNow) prepareBodyForces();
+        if (rebuildNow || (active_.inUse && active_.moved2 > 0.25 * active_.skin * active_.skin))
+            selectActive();
         addContactForces(dt);
         time_ += dt;
         if (s + 1 < nSubsteps)
@@ -566,6 +580,8 @@ void System<Dim>::advance(double dtFluid, int nSubsteps)
             kickDrift(0.5 * dt, 0.0, false);
     }
     if (flight_.engaged) releaseFrozen(dtFluid, dtFluid, nSubsteps);
+    active_.inUse = false; // outside an advance the loops visit every pair
+    active_.skin = 0.0;
     if (flight) {
         flightStatistics_.particleSubsteps += double(size()) * nSubsteps;
         ++flightStatistics_.advances;

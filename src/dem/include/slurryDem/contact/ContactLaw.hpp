@@ -41,8 +41,8 @@ struct ContactLaw
     Lubrication lubrication;
 
     template <int Dim>
-    ContactForce<Dim> operator()(const ContactState<Dim>& c, double dt,
-                                 TangentialHistory<Dim>& history) const
+    SLURRY_DEM_INLINE ContactForce<Dim> operator()(const ContactState<Dim>& c, double dt,
+                                                   TangentialHistory<Dim>& history) const
     {
         const double normalSpeed = c.relativeVelocity.dot(c.normal);
         const double approachSpeed = -normalSpeed;

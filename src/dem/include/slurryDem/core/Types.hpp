@@ -6,6 +6,15 @@
 
 #pragma once
 
+// For the small functions of the innermost loops (the contact law): the
+// compiler's heuristics give up inlining once a loop is instantiated a few
+// times, and a call per pair and substep costs more than the law itself.
+#if defined(__GNUC__) || defined(__clang__)
+#define SLURRY_DEM_INLINE inline __attribute__((always_inline))
+#else
+#define SLURRY_DEM_INLINE inline
+#endif
+
 #include <Eigen/Core>
 #include <Eigen/Geometry> // cross()
 #include <cstdint>

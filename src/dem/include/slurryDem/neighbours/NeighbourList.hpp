@@ -48,6 +48,18 @@ public:
     void transferHistory(const NeighbourList& previous,
                          const std::vector<Index>& previousToCurrent);
 
+    // The active subset: the pairs and wall pairs closer than
+    // reachRadius_i + reachRadius_j + activeSkin now (pairs with a ghost,
+    // whose moves this process does not track, and every wall pair in a
+    // periodic box, where wrapped positions jump across seams, always).
+    // While no particle moves more than activeSkin / 2 the others stay out
+    // of reach: their force is exactly zero, so visiting only the active
+    // slots gives bitwise the same forces. The others' history is zeroed
+    // (out of reach it is zero). owned: as in build.
+    void selectActive(const Particles<Dim>& particles, const std::vector<double>& reachRadius,
+                      const PeriodicBox<Dim>& box, const std::vector<Wall<Dim>>& walls,
+                      double activeSkin, std::size_t owned);
+
     std::size_t bytes() const;
 
     // Pairs of particle i: pairPartner[pairStart[i] .. pairStart[i+1]).
@@ -62,6 +74,13 @@ public:
 
     // Positions at the last build (skin criterion).
     std::vector<Vec<Dim>> referencePosition;
+
+    // The active subset (selectActive): the pairs of particle i are
+    // pairPartner[activeSlot[s]] for s in [activeStart[i], activeStart[i+1]);
+    // the wall pairs are wallParticle[activeWallSlot[s]].
+    std::vector<Index> activeStart;
+    std::vector<Index> activeSlot;
+    std::vector<Index> activeWallSlot;
 
 private:
     std::array<int, Dim> cellCounts_{};

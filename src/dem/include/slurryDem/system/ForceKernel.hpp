@@ -28,6 +28,8 @@ struct ForceContext
     // Owned particles in exact free flight (nullptr: none): their rows and
     // wall pairs are skipped; they touch nothing within this step.
     const char* frozen = nullptr;
+    // Visit only the neighbour list's active subset (selectActive)
+    bool active = false;
 };
 
 template <int Dim>

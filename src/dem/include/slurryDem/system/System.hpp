@@ -143,6 +143,14 @@ public:
     // Bytes held by particle arrays and neighbour lists.
     std::size_t memoryBytes() const;
     std::size_t neighbourListBuilds() const { return builds_; }
+    // Selections of the neighbour list's active subset (within advances)
+    std::size_t activeListSelections() const { return active_.selections; }
+    // The share of the listed pairs and wall pairs the active subsets held
+    // (mean over the selections; 1 if none)
+    double activeListShare() const
+    {
+        return active_.listed > 0.0 ? active_.visited / active_.listed : 1.0;
+    }
     // Exact free flight (SystemConfig::exactFreeFlight), summed since the
     // last reset: particle substeps taken in closed form, all particle
     // substeps, and advances whose frozen particles had to be released
@@ -239,6 +247,28 @@ private:
     FreeFlightStatistics flightStatistics_;
     // The skin of the last automatic choice for free flight (0: none)
     double flightSkin_ = 0.0;
+
+    // The active subset of the neighbour list within an advance (the
+    // pairs that can reach each other before some particle moves half of
+    // activeSkin_; NeighbourList::selectActive): bitwise the same forces,
+    // without visiting the pairs that the list's skin keeps out of reach
+    struct ActiveList
+    {
+        bool inUse = false;         // this advance's force loops use it
+        double skin = 0.0;          // of the last selection
+        std::vector<Vector> offset; // owned particles' moves since the list
+                                    // build, at the selection
+        double moved2 = 0.0;        // largest squared move since (kickDrift)
+        std::size_t selections = 0;
+        double visited = 0.0, listed = 0.0; // pairs and wall pairs, summed
+    };
+    ActiveList active_;
+    // The active skin of this advance: activeSkinSubsteps substeps of the
+    // fastest owned particle, if well below the list's skin (else unused)
+    void chooseActiveSkin(double dt);
+    // Selects the active subset now (after a list build, or when a
+    // particle moved half the active skin since the last selection)
+    void selectActive();
 
     // Upper bound of particle i's move over time t without contacts
     double flightReach(std::size_t i, double t) const;

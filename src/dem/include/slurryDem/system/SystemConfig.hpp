@@ -48,6 +48,14 @@ struct SystemConfig
     // (skin <= 0) in a serial System the skin is sized to the step's motion.
     bool exactFreeFlight = false;
 
+    // The active subset of the neighbour list (NeighbourList::selectActive):
+    // within an advance the force loops visit only the pairs within the
+    // reach plus an active skin of this many substeps of the fastest
+    // particle's motion, selected again when a particle has moved half of
+    // it. Bitwise the same results; <= 0: off (every listed pair, every
+    // substep).
+    double activeSkinSubsteps = 16.0;
+
     // Re-sort particle arrays in cell order at list rebuilds (locality).
     // Indices then change at rebuilds; ids never do.
     bool sortParticles = true;
