@@ -397,7 +397,7 @@ TYPED_TEST(DomainExchangeTest, splitSystemFollowsTheUndividedOne)
 
     SplitGas<Dim> split(config, count);
     Hub<Dim>& hub = split.hub;
-    System<Dim>* (&halves)[2] = split.halves;
+    System<Dim>*(&halves)[2] = split.halves;
     System<Dim>& half0 = split.half0;
     System<Dim>& half1 = split.half1;
 

@@ -358,11 +358,11 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     startInjected_ = returnReduce(boundary_->nInjected(), sumOp<label>());
     if (Pstream::parRun() && !(config.skin > 0))
     {
-        // The automatic skin (a quarter of the largest apparent radius),
+        // The automatic skin (the largest apparent radius, as in serial),
         // fixed at start: every processor must use the same
         double largest = 0;
         for (const double a : system_->apparentRadii()) largest = std::max(largest, a);
-        config.skin = 0.25*returnReduce(largest, maxOp<scalar>());
+        config.skin = returnReduce(largest, maxOp<scalar>());
         if (!(config.skin > 0))
         {
             FatalErrorInFunction

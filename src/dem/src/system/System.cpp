@@ -268,7 +268,11 @@ double System<Dim>::skin() const
     if (flightSkin_ > 0.0) return flightSkin_;
     double largest = 0.0;
     for (double r : particles_.apparentRadius) largest = std::max(largest, r);
-    return 0.25 * largest;
+    // One apparent radius: rebuilds (sort, binning, migration) stay rare,
+    // and the active subset keeps the substeps from testing the extra
+    // pairs (a quarter radius rebuilt the main job's steady sliding bed
+    // 3.7 times per fluid step)
+    return largest;
 }
 
 template <int Dim>

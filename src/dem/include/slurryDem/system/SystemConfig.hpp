@@ -34,7 +34,7 @@ struct SystemConfig
     Vec<Dim> boxUpper = Vec<Dim>::Zero();
     std::array<bool, Dim> periodic{};
 
-    // Neighbour-list skin [m]; <= 0: a quarter of the largest apparent radius.
+    // Neighbour-list skin [m]; <= 0: the largest apparent radius.
     double skin = 0.0;
 
     // Integrate rotation (off: particles slide without rolling).
