@@ -164,7 +164,8 @@ private:
             c.normal = d / distance;
             c.gap = distance - ai;
             c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
-            c.effectiveMass = 1.0 / p.inverseMass[i];
+            // Read by the normal part only, in contact: no division otherwise
+            c.effectiveMass = c.gap < 0.0 ? 1.0 / p.inverseMass[i] : 0.0;
             c.effectiveRadius = ai;
             if constexpr (lubricated) c.lubricationRadius = ai;
             c.roughnessGap = context.roughnessRatio * ai;

@@ -74,11 +74,11 @@ Vec3 closestOnTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 } // namespace
 
 template <int Dim>
-Vec<Dim> closestPoint(const Wall<Dim>& wall, const Vec<Dim>& x)
+Vec<Dim> closestPointBounded(const Wall<Dim>& wall, const Vec<Dim>& x)
 {
     switch (wall.kind) {
     case WallKind::plane:
-        return x - wall.normal * wall.normal.dot(x - wall.vertex[0]);
+        break; // closestPoint, inline
     case WallKind::segment:
         return closestOnSegment<Dim>(wall.vertex[0], wall.vertex[1], x);
     case WallKind::triangle:
@@ -103,8 +103,8 @@ void wallBounds(const Wall<Dim>& wall, Vec<Dim>& lower, Vec<Dim>& upper)
 
 template struct Wall<2>;
 template struct Wall<3>;
-template Vec2 closestPoint<2>(const Wall<2>&, const Vec2&);
-template Vec3 closestPoint<3>(const Wall<3>&, const Vec3&);
+template Vec2 closestPointBounded<2>(const Wall<2>&, const Vec2&);
+template Vec3 closestPointBounded<3>(const Wall<3>&, const Vec3&);
 template void wallBounds<2>(const Wall<2>&, Vec2&, Vec2&);
 template void wallBounds<3>(const Wall<3>&, Vec3&, Vec3&);
 

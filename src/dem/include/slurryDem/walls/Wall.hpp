@@ -31,9 +31,17 @@ struct Wall
     bool isBounded() const { return kind != WallKind::plane; }
 };
 
-// Point of the wall closest to x.
+// Point of a segment or triangle closest to x.
 template <int Dim>
-Vec<Dim> closestPoint(const Wall<Dim>& wall, const Vec<Dim>& x);
+Vec<Dim> closestPointBounded(const Wall<Dim>& wall, const Vec<Dim>& x);
+
+// Point of the wall closest to x (planes inline: the contact loop's case).
+template <int Dim>
+inline Vec<Dim> closestPoint(const Wall<Dim>& wall, const Vec<Dim>& x)
+{
+    if (wall.kind == WallKind::plane) return x - wall.normal * wall.normal.dot(x - wall.vertex[0]);
+    return closestPointBounded(wall, x);
+}
 
 // Axis-aligned bounds of a bounded wall.
 template <int Dim>
