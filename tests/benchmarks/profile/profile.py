@@ -45,9 +45,13 @@ rows = [
     ("start-up: demCloud construction (read, locate, checks)", startup, 1),
     ("demCloud::evolve (all the coupling and the DEM)", evolve, 1),
     ("DEM advance (substeps)", advance, 2),
-    ("integration: kick-drift, drag relaxation", share(r"System<\d>::kickDrift$"), 3),
-    ("contacts: particle-particle and wall forces", share(r"ForceKernel<.*>::addContactForces$"), 3),
-    ("neighbour search: binning, lists, re-sort", share(r"System<\d>::rebuild$"), 3),
+    # self shares summed: the compiler inlines these loops into each other
+    # and into advance under names that change with the build
+    ("integration: kick-drift, drag relaxation", summed(r"System<\d>::kickDrift(Pass<\w+>)?$"), 3),
+    ("contacts: particle-particle and wall forces",
+     summed(r"ForceKernel<.*>::add(Pair|Wall|Contact)Forces(<\w+>)?$|closestPoint(Bounded)?<\d>$"), 3),
+    ("neighbour search: binning, lists, re-sort, active subsets",
+     share(r"System<\d>::rebuild$") + summed(r"NeighbourList<\d>::selectActive$"), 3),
     ("drag and fluid interpolation to the grains", share(r"demCloudImpl<\d>::setFluidForces$"), 2),
     ("locating grains, outflow, re-injection",
      share(r"demCloudImpl<\d>::handleParticlesOutsideMesh$") + share(r"demCloudImpl<\d>::reinjectWaiting$"), 2),
