@@ -152,3 +152,32 @@ TYPED_TEST(ActiveListTest, periodicSlotIsBitwiseTheSame)
 {
     expectBitwiseTheSame<TypeParam::value>(true);
 }
+
+// The automatic skin is one apparent radius, less where a periodic length
+// must hold twice the list's reach (2 apparent radii plus the skin): a box
+// 5.2 radii long leaves 0.5 radius of room, and the System runs there
+TYPED_TEST(ActiveListTest, automaticSkinFitsAShortPeriodicBox)
+{
+    constexpr int Dim = TypeParam::value;
+    SystemConfig<Dim> config = gas<Dim>(true, 16.0);
+    config.skin = 0.0;
+    {
+        SystemConfig<Dim> closed = gas<Dim>(false, 16.0);
+        closed.skin = 0.0;
+        System<Dim> open(closed);
+        open.addParticle(0, Vec<Dim>::Zero(), Vec<Dim>::Zero(), a, 1.05 * a, density);
+        EXPECT_DOUBLE_EQ(open.automaticSkin(), 1.05 * a);
+    }
+    for (int k = 0; k < Dim; ++k)
+        if (config.periodic[k]) {
+            config.boxLower[k] = -2.6 * a;
+            config.boxUpper[k] = 2.6 * a;
+        }
+    System<Dim> system(config);
+    system.addParticle(0, -1.2 * a * unit<Dim>(0), 0.1 * unit<Dim>(0), a, 1.05 * a, density);
+    system.addParticle(1, 1.2 * a * unit<Dim>(0), -0.1 * unit<Dim>(0), a, 1.05 * a, density);
+    EXPECT_NEAR(system.automaticSkin(), 0.5 * a, 1e-3 * a);
+    const double dt = 0.3 * system.criticalTimeStep().criticalStep;
+    EXPECT_NO_THROW(for (int step = 0; step < 20; ++step) system.advance(50 * dt, 50));
+    EXPECT_EQ(system.size(), 2u);
+}

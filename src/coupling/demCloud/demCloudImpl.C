@@ -358,11 +358,9 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
     startInjected_ = returnReduce(boundary_->nInjected(), sumOp<label>());
     if (Pstream::parRun() && !(config.skin > 0))
     {
-        // The automatic skin (the largest apparent radius, as in serial),
-        // fixed at start: every processor must use the same
-        double largest = 0;
-        for (const double a : system_->apparentRadii()) largest = std::max(largest, a);
-        config.skin = returnReduce(largest, maxOp<scalar>());
+        // The automatic skin (as in serial), fixed at start: every
+        // processor must use the same
+        config.skin = returnReduce(system_->automaticSkin(), maxOp<scalar>());
         if (!(config.skin > 0))
         {
             FatalErrorInFunction

@@ -266,13 +266,28 @@ double System<Dim>::skin() const
 {
     if (config_.skin > 0.0) return config_.skin;
     if (flightSkin_ > 0.0) return flightSkin_;
-    double largest = 0.0;
+    return automaticSkin();
+}
+
+template <int Dim>
+double System<Dim>::automaticSkin() const
+{
+    double largest = 0.0, largestReach = 0.0;
     for (double r : particles_.apparentRadius) largest = std::max(largest, r);
+    for (double r : reachRadius()) largestReach = std::max(largestReach, r);
     // One apparent radius: rebuilds (sort, binning, migration) stay rare,
     // and the active subset keeps the substeps from testing the extra
     // pairs (a quarter radius rebuilt the main job's steady sliding bed
-    // 3.7 times per fluid step)
-    return largest;
+    // 3.7 times per fluid step). A periodic length must hold twice the
+    // list's reach: a short one takes less, down to the quarter radius of
+    // before
+    double skin = largest;
+    for (int a = 0; a < Dim; ++a)
+        if (box_.periodic[a]) {
+            const double room = 0.5 * (box_.upper[a] - box_.lower[a]) - 2.0 * largestReach;
+            skin = std::min(skin, std::max(0.999 * room, 0.25 * largest));
+        }
+    return skin;
 }
 
 template <int Dim>

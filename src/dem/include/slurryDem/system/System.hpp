@@ -282,6 +282,14 @@ private:
     void releaseFrozen(double positionTime, double velocityTime, int substepsSkipped);
 
     double skin() const;
+
+public:
+    // The skin used when config.skin <= 0: the largest apparent radius,
+    // less where a periodic length must hold twice the list's reach (not
+    // below a quarter of that radius)
+    double automaticSkin() const;
+
+private:
     const std::vector<double>& reachRadius() const;
     // sort: re-sort the arrays in cell order (SystemConfig::sortParticles)
     void rebuild(bool sort = true);
