@@ -137,6 +137,7 @@ int main(int argc, char *argv[])
         if (particles)
         {
             if (implicitPressure) pSeen = p;
+            addProfiling(evolve, "slurryDemFoam::particles");
             particles->evolve();
             if (implicitPressure)
             {
@@ -151,11 +152,15 @@ int main(int argc, char *argv[])
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
+            // (UEqn.H's matrix serves pEqn.H: one section for both, pEqn's
+            // own inside it)
+            addProfiling(pimpleIteration, "slurryDemFoam::UEqn and pEqn");
             #include "UEqn.H"
 
             // --- Pressure corrector loop
             while (pimple.correct())
             {
+                addProfiling(pEqn, "slurryDemFoam::pEqn");
                 #include "pEqn.H"
             }
 

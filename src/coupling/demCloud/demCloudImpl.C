@@ -421,7 +421,12 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::evolve()
 {
     const scalar dt = mesh_.time().deltaTValue();
-    setFluidForces();
+    // Sections for OpenFOAM's profiling (controlDict: profiling { active
+    // true; }): <time>/uniform/profiling gives the time of each
+    {
+        addProfiling(fluidForces, "demCloud::setFluidForces");
+        setFluidForces();
+    }
     if (frozen_)
     {
         updateCouplingFields();
@@ -432,6 +437,7 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
     }
     try
     {
+        addProfiling(substeps, "demCloud::DEM substeps");
         system_->advance(dt, nSubsteps_);
     }
     catch (const dem::UnstableTimeStep& e)
@@ -495,8 +501,11 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
             << exit(FatalError);
     }
     const label left0 = nLeft_, injected0 = boundary_->nInjected();
-    handleParticlesOutsideMesh();
-    boundary_->inject(*this);
+    {
+        addProfiling(boundary, "demCloud::outflow and injection");
+        handleParticlesOutsideMesh();
+        boundary_->inject(*this);
+    }
     // A grain injected with a runaway state stops here, blamed on the
     // model (the kinetic energy of the log line would overflow first)
     checkParticleStates("after the particle boundary model's injection", true);
@@ -521,7 +530,10 @@ void Foam::slurry::demCloudImpl<Dim>::evolve()
         }
     }
     checkCounts();
-    updateCouplingFields();
+    {
+        addProfiling(couplingFields, "demCloud::porosity and sources");
+        updateCouplingFields();
+    }
 
     const dem::ContactCounts cc(system_->contactCounts());
     Info<< "DEM: " << returnReduce(label(system_->size()), sumOp<label>())
