@@ -84,6 +84,7 @@ template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::correctForPressure(const volScalarField& pCorrection)
 {
     if (frozen_) return;
+    addProfiling(pressure, "demCloud::correctForPressure");
     const volVectorField gradp(fvc::grad(pCorrection));
     const scalar rho = fields_.rho.value();
     // A displacement into a wall is cut where the surfaces touch (the
@@ -115,7 +116,10 @@ void Foam::slurry::demCloudImpl<Dim>::correctForPressure(const volScalarField& p
     // processor's cells migrates, one through an open patch leaves
     // (counted), one through a wall stops the run
     const label left0 = nLeft_;
-    handleParticlesOutsideMesh();
+    {
+        addProfiling(relocate, "demCloud::correctForPressure: locate");
+        handleParticlesOutsideMesh();
+    }
     if (Pstream::parRun())
     {
         const label removed = returnReduce(nLeft_ - left0, sumOp<label>());
@@ -123,6 +127,7 @@ void Foam::slurry::demCloudImpl<Dim>::correctForPressure(const volScalarField& p
         if (removed) system_->redistribute();   // ghosts again, for the map
     }
     checkCounts();
+    addProfiling(porosity, "demCloud::correctForPressure: porosity");
     mapPorosity();
 }
 
