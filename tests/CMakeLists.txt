@@ -273,8 +273,10 @@ slurry_case_test(tutorial_channel4mm_short tutorials/run -c channel4mm)
 slurry_case_test(tutorial_channel2mmFeed_short tutorials/run -c channel2mmFeed)
 # the main job's parallel path (Allrun -np 2: decomposePar, mpirun, reconstructPar)
 slurry_case_test(tutorial_channel4mm_short_np2 tutorials/run -c channel4mm -n 2)
+# ... and where MPI cannot start: Allrun says so and runs serially
+slurry_case_test(tutorial_channel4mm_noMpi tutorials/run -c channel4mm -f)
 set_tests_properties(tutorial_channel2mm_short tutorial_channel4mm_short tutorial_channel2mmFeed_short
-    tutorial_channel4mm_short_np2
+    tutorial_channel4mm_short_np2 tutorial_channel4mm_noMpi
     PROPERTIES LABELS "case;tutorial")
 
 # Where methods fail (issue 9): each provocation finishes finite or stops
