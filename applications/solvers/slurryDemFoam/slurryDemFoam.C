@@ -93,7 +93,7 @@ int main(int argc, char *argv[])
     // One solver per case folder
     const slurry::caseLock lock(runTime);
     #include "checkDecomposed.H"
-    #include "createMesh.H"
+    #include "createCheckedMesh.H"
     #include "checkProcessorMeshes.H"
     #include "checkProcessorFields.H"
     #include "checkPimple.H"
