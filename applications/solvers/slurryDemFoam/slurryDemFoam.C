@@ -33,6 +33,7 @@ Description
 #include "fixedFluxExtrapolatedPressureFvPatchScalarField.H"
 #include "processorPolyPatch.H"
 #include "checkedDict.H"
+#include "checkedMesh.H"
 #include "parallelStop.H"
 #include "checkTurbulenceProperties.H"
 #include "slurryTime.H"

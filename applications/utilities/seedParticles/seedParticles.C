@@ -44,6 +44,7 @@ Usage
 #include "IOdictionary.H"
 #include "Random.H"
 #include "checkedDict.H"
+#include "checkedMesh.H"
 #include "diameterDistribution.H"
 #include "seedingDomain.H"
 #include "overlapGrid.H"
@@ -152,7 +153,25 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
     #include "createTime.H"
-    #include "createPolyMesh.H"
+    // OpenFOAM's createPolyMesh.H, with a mesh file that does not read
+    // stopped naming the file and what to do
+    Info<< "Create polyMesh for time = " << runTime.timeName() << nl << endl;
+    autoPtr<polyMesh> meshPtr;
+    slurry::readMeshChecked
+    (
+        runTime,
+        [&]()
+        {
+            meshPtr.reset
+            (
+                new polyMesh
+                (
+                    IOobject(polyMesh::defaultRegion, runTime.timeName(), runTime, IOobject::MUST_READ)
+                )
+            );
+        }
+    );
+    polyMesh& mesh = meshPtr();
 
     if (args.found("time"))
     {
