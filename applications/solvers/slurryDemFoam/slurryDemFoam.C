@@ -46,7 +46,10 @@ Description
 
 #include <malloc.h>
 
-int main(int argc, char *argv[])
+namespace
+{
+
+int runSolver(int argc, char *argv[])
 {
     // A fatal message that cannot be written (the log on a full disk) must
     // end the run with its exit code, not in OpenFOAM's error recursion
@@ -204,6 +207,30 @@ int main(int argc, char *argv[])
     Info<< "End\n" << endl;
 
     return 0;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    // An exception of the DEM library (src/dem throws std::invalid_argument,
+    // std::out_of_range, std::logic_error for inputs its checks refuse)
+    // that no start-up check caught stops with its words instead of an
+    // abort (terminate, exit 134)
+    try
+    {
+        return runSolver(argc, argv);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "the DEM stopped: " << e.what() << "." << nl
+            << "    Its settings are in constant/demProperties (skin,"
+            << " apparentRadiusRatio, contact) and the grains in the particles file;"
+            << " the message says which value is out of its range" << exit(FatalError);
+    }
+    return 1;
 }
 
 

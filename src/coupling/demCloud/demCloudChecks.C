@@ -97,6 +97,57 @@ void Foam::slurry::demCloudImpl<Dim>::checkWallOverlaps() const
 
 
 template<int Dim>
+void Foam::slurry::demCloudImpl<Dim>::checkSkin(const dem::SystemConfig<Dim>& config) const
+{
+    // (every processor holds all grains here: the same answer on each)
+    scalar apparent = 0, reach = 0;
+    for (const double a : system_->apparentRadii()) apparent = max(apparent, a);
+    const std::vector<double>& reachRadii =
+        config.contact.lubrication ? system_->apparentRadii() : system_->radii();
+    for (const double a : reachRadii) reach = max(reach, a);
+    if (!(apparent > 0)) return;
+    const bool automatic = !(config.skin > 0);
+    if (!automatic && config.skin > 10*apparent)
+    {
+        FatalIOErrorInFunction(demDict_)
+            << "keyword skin = " << config.skin << " m in " << demDict_.objectPath()
+            << " is more than 10 apparent radii of the grains (the largest " << apparent
+            << " m): the neighbour list would hold far more pairs than can touch, and"
+            << " every substep tests them; valid (0, " << 10*apparent << "] m, or 0 for"
+            << " automatic (" << system_->automaticSkin() << " m here)" << exit(FatalIOError);
+    }
+    const scalar skin = automatic ? system_->automaticSkin() : config.skin;
+    const char* axis[3] = {"x", "y", "z"};
+    for (int k = 0; k < Dim; ++k)
+    {
+        if (!config.periodic[k]) continue;
+        const scalar length = config.boxUpper[k] - config.boxLower[k];
+        const scalar needed = 2*(2*reach + skin);
+        if (length >= needed) continue;
+        if (!automatic)
+        {
+            FatalIOErrorInFunction(demDict_)
+                << "keyword skin = " << config.skin << " m in " << demDict_.objectPath()
+                << " is too large for the periodic length " << length << " m along "
+                << axis[k] << ": the neighbour list needs it to hold twice its reach,"
+                << " 2 (2 x " << reach << " + skin) = " << needed << " m (" << reach
+                << " m the largest " << (config.contact.lubrication ? "apparent " : "")
+                << "radius); valid (0, " << 0.5*length - 2*reach << "] m, or 0 for automatic"
+                << exit(FatalIOError);
+        }
+        FatalErrorInFunction
+            << "the periodic length " << length << " m along " << axis[k] << " (the mesh's"
+            << " cyclic patches) is too short for grains of " << reach << " m "
+            << (config.contact.lubrication ? "apparent " : "") << "radius: the neighbour"
+            << " list needs it to hold twice its reach, 2 (2 x " << reach << " + skin) = "
+            << needed << " m with the smallest automatic skin (" << skin << " m, a quarter"
+            << " of the apparent radius). Lengthen the periodic box to at least " << needed
+            << " m (system/blockMeshDict)" << exit(FatalError);
+    }
+}
+
+
+template<int Dim>
 void Foam::slurry::demCloudImpl<Dim>::checkBoundaries(const dem::SystemConfig<Dim>& config) const
 {
     // A channel needs walls: a mesh without any wall patch and not periodic

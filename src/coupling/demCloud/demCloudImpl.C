@@ -385,6 +385,7 @@ Foam::slurry::demCloudImpl<Dim>::demCloudImpl(const fluidFields& fields)
         system_->importState(state);
     }
     checkBoundaries(config);
+    checkSkin(config);
     checkWallOverlaps();
     if (freshStart_) checkOverlaps(config);
     // Parallel: each processor read all particles; it keeps its own

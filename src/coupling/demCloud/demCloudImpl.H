@@ -176,6 +176,10 @@ class demCloudImpl
         void readParticles();
         //- Refuse a mesh that lets particles out where walls are expected
         void checkBoundaries(const dem::SystemConfig<Dim>& config) const;
+        //- The neighbour list's skin against the grains and the periodic
+        //  lengths: a periodic length must hold twice the list's reach, and
+        //  an explicit skin at most 10 apparent radii
+        void checkSkin(const dem::SystemConfig<Dim>& config) const;
         //- Overlapping pairs beyond tolerance (fraction of the smaller
         //  radius): count, worst pair and its overlap
         struct overlapSummary
