@@ -23,6 +23,7 @@ add_library(slurryDem STATIC
     src/system/SystemActiveList.cpp
     src/system/FreeFlight.cpp
     src/system/ForceKernels.cpp
+    src/contact/PlanarPairs.cpp
     src/system/SystemState.cpp
 )
 add_library(slurry::dem ALIAS slurryDem)
@@ -37,6 +38,10 @@ target_compile_options(slurryDem PRIVATE
     $<$<CONFIG:Release>:-O3>
     $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# The 2D pair law's file only: its selects may become vector blends (every
+# lane is guarded; see src/contact/PlanarPairs.cpp).
+set_source_files_properties(src/contact/PlanarPairs.cpp PROPERTIES COMPILE_OPTIONS
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
 if(SLURRYDEM_NATIVE)
     target_compile_options(slurryDem PRIVATE -march=native)
 endif()

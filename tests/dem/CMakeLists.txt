@@ -19,6 +19,7 @@ add_executable(demUnitTests
     testDomainExchange.cpp
     testFreeFlight.cpp
     testActiveList.cpp
+    testPlanarPairs.cpp
 )
 target_link_libraries(demUnitTests PRIVATE slurry::dem GTest::gtest Threads::Threads)
 target_compile_options(demUnitTests PRIVATE $<$<CONFIG:Release>:-O2>)

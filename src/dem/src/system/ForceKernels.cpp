@@ -4,6 +4,7 @@
 #include "slurryDem/system/ForceKernel.hpp"
 
 #include "slurryDem/contact/ContactLaw.hpp"
+#include "slurryDem/contact/PlanarPairs.hpp"
 
 #include <cmath>
 
@@ -38,6 +39,15 @@ private:
     Law law_;
     double pairLubricationMix_;
     static constexpr bool lubricated = decltype(Law::lubrication)::active;
+    static constexpr bool keepsHistory = decltype(Law::tangential)::keepsHistory;
+
+    // Pairs are visited in batches of up to batchSlots listed slots, across
+    // rows, in three passes: gather the pairs in reach, evaluate the law on
+    // them (independent of each other, so the evaluations overlap), and add
+    // the forces in the list's order. The sums are those of one pass row by
+    // row, bitwise: each row's own sum is added when the row ends, and a row
+    // longer than a batch carries its sum on to the next.
+    static constexpr std::size_t batchSlots = PlanarPairs::capacity;
 
     // Active: the list's active slots only (the same pairs in the same
     // order, less some out of reach)
@@ -61,61 +71,125 @@ private:
         auto* history = list.pairHistory.data();
         const Index* rowStart = Active ? list.activeStart.data() : list.pairStart.data();
         const Index* slot = list.activeSlot.data();
-
         const char* frozen = context.frozen;
-        for (std::size_t i = 0; i < n; ++i) {
-            const Index begin = rowStart[i], end = rowStart[i + 1];
-            if (begin == end || (frozen && frozen[i])) continue;
-            // Particle i's data in locals: the stores to particle j's force
-            // could otherwise alias them and force reloads.
-            const Vec<Dim> xi = x[i], vi = v[i];
-            const Spin<Dim> omegaI = omega[i];
-            const double ai = radius[i], reachI = reach[i], inverseMassI = inverseMass[i];
-            Vec<Dim> forceI = Vec<Dim>::Zero();
-            Spin<Dim> torqueI = SpinTraits<Dim>::zero();
-            for (Index s = begin; s < end; ++s) {
+
+        // The pairs in reach of one batch, and the rows that end in it
+        Index pairI[batchSlots], pairJ[batchSlots], pairK[batchSlots];
+        Vec<Dim> separation[batchSlots];
+        double distance2Of[batchSlots];
+        Vec<Dim> total[batchSlots];
+        Spin<Dim> twist[batchSlots];
+        Index endedRow[batchSlots];
+        std::size_t endedAfter[batchSlots];
+
+        // The next row with slots to visit
+        std::size_t i = 0;
+        const auto nextRow = [&] {
+            while (i < n && (rowStart[i] == rowStart[i + 1] || (frozen && frozen[i]))) ++i;
+        };
+        nextRow();
+        Index s = i < n ? rowStart[i] : 0;
+        // The open row's own sums (carried over when it spans batches)
+        Vec<Dim> forceI = Vec<Dim>::Zero();
+        Spin<Dim> torqueI = SpinTraits<Dim>::zero();
+        while (i < n) {
+            // Gather
+            std::size_t m = 0, ended = 0;
+            for (std::size_t visited = 0; visited < batchSlots && i < n; ++visited) {
                 const Index k = Active ? slot[s] : s;
                 const Index j = partner[k];
-                Vec<Dim> d = xi - x[j];
+                Vec<Dim> d = x[i] - x[j];
                 if (periodic) d = box.minimumImage(d);
                 const double distance2 = d.squaredNorm();
-                const double reachIJ = reachI + reach[j];
-                if (distance2 >= reachIJ * reachIJ) {
+                const double reachIJ = reach[i] + reach[j];
+                if (distance2 < reachIJ * reachIJ) {
+                    pairI[m] = static_cast<Index>(i);
+                    pairJ[m] = j;
+                    pairK[m] = k;
+                    separation[m] = d;
+                    distance2Of[m] = distance2;
+                    ++m;
+                } else {
                     history[k] = TangentialHistoryTraits<Dim>::zero();
-                    continue;
                 }
-                const double aj = radius[j];
-                const double distance = std::sqrt(distance2);
-                ContactState<Dim> c;
-                c.normal = d * (1.0 / distance);
-                c.gap = distance - ai - aj;
-                // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
-                const Spin<Dim> rolling = ai * omegaI + aj * omega[j];
-                c.relativeVelocity = vi - v[j] - spinCross(rolling, c.normal);
-                // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
-                const double inverseMassSum = inverseMassI + inverseMass[j];
-                const double radiusSum = ai + aj;
-                const double both = 1.0 / (inverseMassSum * radiusSum);
-                c.effectiveMass = radiusSum * both;
-                c.effectiveRadius = ai * aj * inverseMassSum * both;
-                // Exactly effectiveRadius with the mix 0 (the default); only
-                // the lubrication part reads it
-                if constexpr (lubricated)
-                    c.lubricationRadius =
-                        c.effectiveRadius +
-                        pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
-                c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
-                const ContactForce<Dim> f = law_(c, context.dt, history[k]);
-                forceI += f.total;
-                force[j] -= f.total;
-                // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
-                // both torques are -a (n x F_t).
-                const Spin<Dim> twist = leverCross(c.normal, f.tangential);
-                torqueI -= ai * twist;
-                torque[j] -= aj * twist;
+                if (++s == rowStart[i + 1]) {
+                    endedRow[ended] = static_cast<Index>(i);
+                    endedAfter[ended++] = m;
+                    ++i;
+                    nextRow();
+                    if (i < n) s = rowStart[i];
+                }
             }
-            force[i] += forceI;
-            torque[i] += torqueI;
+            // Evaluate
+            if constexpr (Dim == 2) {
+                PlanarPairs batch; // on the stack, filled up to m
+                for (std::size_t b = 0; b < m; ++b) {
+                    const Index pi = pairI[b], j = pairJ[b];
+                    batch.dx[b] = separation[b].x();
+                    batch.dy[b] = separation[b].y();
+                    batch.distance2[b] = distance2Of[b];
+                    batch.ai[b] = radius[pi];
+                    batch.aj[b] = radius[j];
+                    batch.dvx[b] = v[pi].x() - v[j].x();
+                    batch.dvy[b] = v[pi].y() - v[j].y();
+                    batch.rolling[b] = radius[pi] * omega[pi] + radius[j] * omega[j];
+                    batch.inverseMassSum[b] = inverseMass[pi] + inverseMass[j];
+                    if constexpr (keepsHistory) batch.history[b] = history[pairK[b]];
+                }
+                evaluatePlanarPairs(law_, pairLubricationMix_, context.dt, context.roughnessRatio,
+                                    batch, m);
+                for (std::size_t b = 0; b < m; ++b) {
+                    total[b] = Vec<Dim>(batch.fx[b], batch.fy[b]);
+                    twist[b] = batch.twist[b];
+                    if constexpr (keepsHistory) history[pairK[b]] = batch.history[b];
+                }
+            } else {
+                for (std::size_t b = 0; b < m; ++b) {
+                    const Index pi = pairI[b], j = pairJ[b];
+                    const double ai = radius[pi], aj = radius[j];
+                    const double distance = std::sqrt(distance2Of[b]);
+                    ContactState<Dim> c;
+                    c.normal = separation[b] * (1.0 / distance);
+                    c.gap = distance - ai - aj;
+                    // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
+                    const Spin<Dim> rolling = ai * omega[pi] + aj * omega[j];
+                    c.relativeVelocity = v[pi] - v[j] - spinCross(rolling, c.normal);
+                    // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
+                    const double inverseMassSum = inverseMass[pi] + inverseMass[j];
+                    const double radiusSum = ai + aj;
+                    const double both = 1.0 / (inverseMassSum * radiusSum);
+                    c.effectiveMass = radiusSum * both;
+                    c.effectiveRadius = ai * aj * inverseMassSum * both;
+                    // Exactly effectiveRadius with the mix 0 (the default); only
+                    // the lubrication part reads it
+                    if constexpr (lubricated)
+                        c.lubricationRadius =
+                            c.effectiveRadius +
+                            pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
+                    c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
+                    const ContactForce<Dim> f = law_(c, context.dt, history[pairK[b]]);
+                    total[b] = f.total;
+                    // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
+                    // both torques are -a (n x F_t).
+                    twist[b] = leverCross(c.normal, f.tangential);
+                }
+            }
+            // Add, in the list's order
+            std::size_t e = 0;
+            for (std::size_t b = 0;; ++b) {
+                for (; e < ended && endedAfter[e] == b; ++e) {
+                    force[endedRow[e]] += forceI;
+                    torque[endedRow[e]] += torqueI;
+                    forceI = Vec<Dim>::Zero();
+                    torqueI = SpinTraits<Dim>::zero();
+                }
+                if (b == m) break;
+                const Index j = pairJ[b];
+                forceI += total[b];
+                force[j] -= total[b];
+                torqueI -= radius[pairI[b]] * twist[b];
+                torque[j] -= radius[j] * twist[b];
+            }
         }
     }
 

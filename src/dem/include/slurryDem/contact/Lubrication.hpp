@@ -41,15 +41,24 @@ struct ApparentRadiusLubrication
     double minimumGap(double roughnessGap, double approachSpeed, double effectiveRadius) const
     {
         if (elastohydrodynamicScale == 0.0) return roughnessGap;
-        // Compare fifth powers first: the pow() is needed only when the
-        // elastohydrodynamic film is the thicker one.
+        double film5;
+        return filmIsThicker(roughnessGap, approachSpeed, effectiveRadius, film5)
+                   ? std::pow(film5, 0.2)
+                   : roughnessGap;
+    }
+
+    // Whether the elastohydrodynamic film is thicker than the roughness
+    // gap, from fifth powers (no pow(), no branch): then minimumGap is
+    // film5^(1/5). Never with the film off (scale 0).
+    SLURRY_DEM_INLINE bool filmIsThicker(double roughnessGap, double approachSpeed,
+                                         double effectiveRadius, double& film5) const
+    {
         const double s2 = approachSpeed * approachSpeed;
         const double r3 = effectiveRadius * effectiveRadius * effectiveRadius;
         const double scale2 = elastohydrodynamicScale * elastohydrodynamicScale;
-        const double ehd5 = scale2 * scale2 * elastohydrodynamicScale * s2 * r3;
+        film5 = scale2 * scale2 * elastohydrodynamicScale * s2 * r3;
         const double rough2 = roughnessGap * roughnessGap;
-        if (rough2 * rough2 * roughnessGap >= ehd5) return roughnessGap;
-        return std::pow(ehd5, 0.2);
+        return !(rough2 * rough2 * roughnessGap >= film5);
     }
 
     // Normal squeeze force, > 0 (pushing apart) while approaching.

@@ -9,6 +9,7 @@
 
 #include "slurryDem/core/Types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slurry::dem {
@@ -64,6 +65,9 @@ struct NoFriction
     {
         return Vec<Dim>::Zero();
     }
+
+    // The 2D form along the tangent (see CoulombSpring::planar)
+    static double planar(double&, double, double, double, double, double) { return 0.0; }
 };
 
 // Linear spring + dashpot on the accumulated slip, capped at mu |F_n|.
@@ -74,6 +78,22 @@ struct CoulombSpring
     static constexpr bool keepsHistory = true;
     double frictionCoefficient;
 
+    // The 2D law along the tangent: slip speed and stretch are scalars.
+    // Written without branches (selects) so that a loop over pairs can
+    // evaluate several at once; stiffness must be > 0.
+    SLURRY_DEM_INLINE double planar(double& stretchHistory, double slip, double dt,
+                                    double stiffness, double damping, double normalForce) const
+    {
+        const double stretch = stretchHistory + slip * dt;
+        const double force = -stiffness * stretch - damping * slip;
+        const double limit = frictionCoefficient * std::max(normalForce, 0.0);
+        const bool sliding = std::abs(force) > limit;
+        const double capped = sliding ? std::copysign(limit, force) : force;
+        const double cappedStretch = -(capped + damping * slip) / stiffness;
+        stretchHistory = sliding ? cappedStretch : stretch;
+        return capped;
+    }
+
     template <int Dim>
     Vec<Dim> operator()(TangentialHistory<Dim>& history, const Vec<Dim>& normal,
                         const Vec<Dim>& slipVelocity, double dt, double stiffness, double damping,
@@ -83,16 +103,7 @@ struct CoulombSpring
         if constexpr (Dim == 2) {
             // In 2D everything lies along the tangent t: scalars suffice.
             const Vec2 t = Traits::tangent(normal);
-            const double slip = slipVelocity.dot(t);
-            double stretch = history + slip * dt;
-            double force = -stiffness * stretch - damping * slip;
-            const double limit = frictionCoefficient * std::max(normalForce, 0.0);
-            if (std::abs(force) > limit) {
-                force = std::copysign(limit, force);
-                stretch = -(force + damping * slip) / stiffness;
-            }
-            history = stretch;
-            return force * t;
+            return planar(history, slipVelocity.dot(t), dt, stiffness, damping, normalForce) * t;
         }
         Vec<Dim> stretch = Traits::toVector(history, normal) + slipVelocity * dt;
         Vec<Dim> force = -stiffness * stretch - damping * slipVelocity;
