@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -128,7 +129,10 @@ void expectBitwiseTheScalarLaw(const Law& law, double mix, const char* name)
             batch.inverseMassSum[b] = p.inverseMassSum;
             batch.history[b] = p.history;
         }
-        evaluatePlanarPairs(law, mix, dt, s.roughnessRatio, batch, m);
+        {
+            const HeldFloatingPointTraps held;
+            evaluatePlanarPairs(law, mix, dt, s.roughnessRatio, batch, m);
+        }
         for (std::size_t b = 0; b < m; ++b) {
             const Result r = scalarLaw(law, mix, s.roughnessRatio, pairs[first + b]);
             EXPECT_TRUE(sameBits(batch.fx[b], r.fx))
@@ -302,3 +306,133 @@ TEST(PlanarPairs, forceLoopRowsLongerThanABatchSumAsEveryPair)
         EXPECT_NEAR(p.torque[i], torque[i], 1e-12 * largest * big) << "grain " << i;
     }
 }
+
+namespace {
+
+// Grains in a row above the plane y = 0, each with one wall pair: from 5 %
+// overlap to beyond the apparent radius, at random velocities and spins;
+// spacing 3 radii keeps them apart, 2 makes pairs in and out of contact
+struct WallScene
+{
+    Particles<2> p;
+    NeighbourList<2> list;
+    std::vector<Wall<2>> walls{Wall<2>::plane(Vec2::Zero(), Vec2(0.0, 1.0))};
+    PeriodicBox<2> box;
+
+    WallScene(std::size_t count, double spacing)
+    {
+        std::mt19937_64 random(5u);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (std::size_t k = 0; k < count; ++k) {
+            const double radius = a * (1.0 + 0.2 * u(random));
+            const double mass = density * 4.0 / 3.0 * 3.14159 * radius * radius * radius;
+            p.id.push_back(k);
+            p.radius.push_back(radius);
+            p.apparentRadius.push_back(1.05 * radius);
+            p.inverseMass.push_back(1.0 / mass);
+            p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
+            p.position.push_back(Vec2(spacing * a * k, radius * (1.0 + 0.06 * u(random))));
+            const double speed = k % 10 == 0 ? 30.0 : 0.03;
+            p.velocity.push_back(Vec2(speed * u(random), speed * u(random)));
+            p.force.push_back(Vec2::Zero());
+            p.angularVelocity.push_back(100.0 * u(random));
+            p.torque.push_back(0.0);
+        }
+        box.lower = Vec2(-10.0 * a, -10.0 * a);
+        box.upper = Vec2(spacing * a * count + 10.0 * a, 10.0 * a);
+        list.bin(p.position, box, 2.0 * 1.05 * 1.2 * a);
+        list.build(p, p.apparentRadius, box, walls, 0.5 * a);
+        for (auto& h : list.wallHistory) h = 1.0e-5 * a * u(random);
+    }
+};
+
+} // namespace
+
+TEST(PlanarPairs, wallPairsAreBitwiseTheScalarLaw)
+{
+    // The 2D force loop's wall pairs against the scalar law on the contact
+    // state as the 3D loop builds it; one wall pair per grain, so each
+    // force is one term and must agree to the bit
+    ContactSettings s = settings();
+    s.lubrication = true;
+    s.tangentialModel = TangentialModel::coulombSpring;
+    const auto kernel = makeForceKernel<2>(s, viscosity);
+    const auto law = ContactLaw<LinearNormal, CoulombSpring, ApparentRadiusLubrication>{
+        makeLinearNormal(s), CoulombSpring{s.frictionCoefficient}, makeLubrication(s, viscosity)};
+    WallScene scene(3 * PlanarWallPairs::capacity + 5, 3.0);
+    ASSERT_EQ(scene.list.wallParticle.size(), scene.p.size());
+    const std::vector<double> startHistory = scene.list.wallHistory;
+    ForceContext<2> context{scene.p, scene.list, scene.walls, scene.box, s.roughnessRatio, dt};
+    kernel->addContactForces(context);
+    std::size_t contacts = 0, films = 0, beyond = 0;
+    for (std::size_t k = 0; k < scene.list.wallParticle.size(); ++k) {
+        const Index i = scene.list.wallParticle[k];
+        const double ai = scene.p.radius[i];
+        const Vec2 d(0.0, scene.p.position[i].y());
+        if (d.squaredNorm() >= scene.p.apparentRadius[i] * scene.p.apparentRadius[i]) {
+            ++beyond;
+            EXPECT_EQ(scene.p.force[i], Vec2::Zero());
+            continue;
+        }
+        const double distance = std::sqrt(d.squaredNorm());
+        ContactState<2> c;
+        c.normal = d / distance;
+        c.gap = distance - ai;
+        c.relativeVelocity =
+            scene.p.velocity[i] - spinCross(scene.p.angularVelocity[i], ai * c.normal);
+        c.effectiveMass = c.gap < 0.0 ? 1.0 / scene.p.inverseMass[i] : 0.0;
+        c.effectiveRadius = ai;
+        c.lubricationRadius = ai;
+        c.roughnessGap = s.roughnessRatio * ai;
+        double history = startHistory[k];
+        const ContactForce<2> f = law(c, dt, history);
+        // Added to forces and torques of zero, as the loop does
+        const Vec2 force = Vec2::Zero() + f.total;
+        const double torque = 0.0 + leverCross(Vec2(-ai * c.normal), f.tangential);
+        EXPECT_TRUE(sameBits(scene.p.force[i].x(), force.x()))
+            << "grain " << i << ": " << scene.p.force[i].x() << " against " << force.x();
+        EXPECT_TRUE(sameBits(scene.p.force[i].y(), force.y())) << "grain " << i;
+        EXPECT_TRUE(sameBits(scene.p.torque[i], torque)) << "grain " << i;
+        EXPECT_TRUE(sameBits(scene.list.wallHistory[k], history)) << "grain " << i;
+        contacts += c.gap < 0.0;
+        const double approach = -c.relativeVelocity.dot(c.normal);
+        films +=
+            law.lubrication.minimumGap(c.roughnessGap, std::abs(approach), ai) != c.roughnessGap;
+    }
+    EXPECT_GT(contacts, 30u);
+    EXPECT_GT(films, 3u);
+    EXPECT_GT(beyond, 10u);
+}
+
+#if defined(__GLIBC__)
+TEST(PlanarPairs, forceLoopRaisesNoTrapOnDiscardedLanes)
+{
+    // OpenFOAM runs with division by zero, invalid and overflow trapped:
+    // the 2D loop's vector lanes may compute what a select then discards
+    // (a wall pair out of contact divided by a masked mass, for one). With
+    // the traps on, every composition on pairs and walls runs to the end,
+    // and the traps are on again afterwards.
+    const int traps = FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW;
+    for (const bool hertz : {false, true})
+        for (const bool friction : {false, true})
+            for (const bool lubrication : {false, true}) {
+                ContactSettings s = settings();
+                s.normalModel = hertz ? NormalModel::hertz : NormalModel::linear;
+                s.tangentialModel =
+                    friction ? TangentialModel::coulombSpring : TangentialModel::frictionless;
+                s.lubrication = lubrication;
+                const auto kernel = makeForceKernel<2>(s, viscosity);
+                WallScene scene(2 * PlanarWallPairs::capacity + 3, 2.0);
+                ASSERT_GT(scene.list.pairPartner.size(), PlanarPairs::capacity);
+                ForceContext<2> context{scene.p,   scene.list,       scene.walls,
+                                        scene.box, s.roughnessRatio, dt};
+                std::feclearexcept(FE_ALL_EXCEPT);
+                feenableexcept(traps);
+                kernel->addContactForces(context);
+                const int after = fegetexcept();
+                fedisableexcept(traps);
+                EXPECT_EQ(after, traps);
+                for (const Vec2& f : scene.p.force) EXPECT_TRUE(f.allFinite());
+            }
+}
+#endif

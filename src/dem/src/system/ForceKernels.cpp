@@ -7,6 +7,7 @@
 #include "slurryDem/contact/PlanarPairs.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace slurry::dem {
 
@@ -26,6 +27,9 @@ public:
 
     void addContactForces(ForceContext<Dim>& context) const override
     {
+        // The 2D law runs in vector lanes (PlanarPairs.hpp)
+        std::optional<HeldFloatingPointTraps> held;
+        if constexpr (Dim == 2) held.emplace();
         if (context.active) {
             addPairForces<true>(context);
             if (!context.walls.empty()) addWallForces<true>(context);
@@ -48,6 +52,47 @@ private:
     // row, bitwise: each row's own sum is added when the row ends, and a row
     // longer than a batch carries its sum on to the next.
     static constexpr std::size_t batchSlots = PlanarPairs::capacity;
+
+    // The scalar law on a batch of pairs
+    void evaluatePairs(const ForceContext<Dim>& context, std::size_t m, const Index* pairI,
+                       const Index* pairJ, const Index* pairK, const Vec<Dim>* separation,
+                       const double* distance2Of, Vec<Dim>* total, Spin<Dim>* twist) const
+    {
+        const Particles<Dim>& p = context.particles;
+        const double* radius = p.radius.data();
+        const double* inverseMass = p.inverseMass.data();
+        const Vec<Dim>* v = p.velocity.data();
+        const Spin<Dim>* omega = p.angularVelocity.data();
+        auto* history = context.neighbours.pairHistory.data();
+        for (std::size_t b = 0; b < m; ++b) {
+            const Index pi = pairI[b], j = pairJ[b];
+            const double ai = radius[pi], aj = radius[j];
+            const double distance = std::sqrt(distance2Of[b]);
+            ContactState<Dim> c;
+            c.normal = separation[b] * (1.0 / distance);
+            c.gap = distance - ai - aj;
+            // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
+            const Spin<Dim> rolling = ai * omega[pi] + aj * omega[j];
+            c.relativeVelocity = v[pi] - v[j] - spinCross(rolling, c.normal);
+            // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
+            const double inverseMassSum = inverseMass[pi] + inverseMass[j];
+            const double radiusSum = ai + aj;
+            const double both = 1.0 / (inverseMassSum * radiusSum);
+            c.effectiveMass = radiusSum * both;
+            c.effectiveRadius = ai * aj * inverseMassSum * both;
+            // Exactly effectiveRadius with the mix 0 (the default); only
+            // the lubrication part reads it
+            if constexpr (lubricated)
+                c.lubricationRadius =
+                    c.effectiveRadius + pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
+            c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
+            const ContactForce<Dim> f = law_(c, context.dt, history[pairK[b]]);
+            total[b] = f.total;
+            // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
+            // both torques are -a (n x F_t).
+            twist[b] = leverCross(c.normal, f.tangential);
+        }
+    }
 
     // Active: the list's active slots only (the same pairs in the same
     // order, less some out of reach)
@@ -120,7 +165,7 @@ private:
                     if (i < n) s = rowStart[i];
                 }
             }
-            // Evaluate
+            // Evaluate: 2D in vector lanes, 3D with the scalar law
             if constexpr (Dim == 2) {
                 PlanarPairs batch; // on the stack, filled up to m
                 for (std::size_t b = 0; b < m; ++b) {
@@ -144,35 +189,8 @@ private:
                     if constexpr (keepsHistory) history[pairK[b]] = batch.history[b];
                 }
             } else {
-                for (std::size_t b = 0; b < m; ++b) {
-                    const Index pi = pairI[b], j = pairJ[b];
-                    const double ai = radius[pi], aj = radius[j];
-                    const double distance = std::sqrt(distance2Of[b]);
-                    ContactState<Dim> c;
-                    c.normal = separation[b] * (1.0 / distance);
-                    c.gap = distance - ai - aj;
-                    // omega_i x (a_i n) + omega_j x (a_j n) = (a_i omega_i + a_j omega_j) x n
-                    const Spin<Dim> rolling = ai * omega[pi] + aj * omega[j];
-                    c.relativeVelocity = v[pi] - v[j] - spinCross(rolling, c.normal);
-                    // m* = 1/(1/m_i + 1/m_j) and R* = a_i a_j/(a_i + a_j) from one division.
-                    const double inverseMassSum = inverseMass[pi] + inverseMass[j];
-                    const double radiusSum = ai + aj;
-                    const double both = 1.0 / (inverseMassSum * radiusSum);
-                    c.effectiveMass = radiusSum * both;
-                    c.effectiveRadius = ai * aj * inverseMassSum * both;
-                    // Exactly effectiveRadius with the mix 0 (the default); only
-                    // the lubrication part reads it
-                    if constexpr (lubricated)
-                        c.lubricationRadius =
-                            c.effectiveRadius +
-                            pairLubricationMix_ * (0.5 * radiusSum - c.effectiveRadius);
-                    c.roughnessGap = 0.5 * context.roughnessRatio * (ai + aj);
-                    const ContactForce<Dim> f = law_(c, context.dt, history[pairK[b]]);
-                    total[b] = f.total;
-                    // Lever arms -a_i n (on i) and +a_j n with force -F_t (on j):
-                    // both torques are -a (n x F_t).
-                    twist[b] = leverCross(c.normal, f.tangential);
-                }
+                evaluatePairs(context, m, pairI, pairJ, pairK, separation, distance2Of, total,
+                              twist);
             }
             // Add, in the list's order
             std::size_t e = 0;
@@ -193,6 +211,32 @@ private:
         }
     }
 
+    // The scalar law on a batch of wall pairs, its forces added in order
+    void evaluateWalls(ForceContext<Dim>& context, std::size_t m, const Index* pairI,
+                       const std::size_t* pairK, const Vec<Dim>* separation,
+                       const double* distance2Of) const
+    {
+        Particles<Dim>& p = context.particles;
+        NeighbourList<Dim>& list = context.neighbours;
+        for (std::size_t b = 0; b < m; ++b) {
+            const Index i = pairI[b];
+            const double ai = p.radius[i];
+            const double distance = std::sqrt(distance2Of[b]);
+            ContactState<Dim> c;
+            c.normal = separation[b] / distance;
+            c.gap = distance - ai;
+            c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
+            // Read by the normal part only, in contact: no division otherwise
+            c.effectiveMass = c.gap < 0.0 ? 1.0 / p.inverseMass[i] : 0.0;
+            c.effectiveRadius = ai;
+            if constexpr (lubricated) c.lubricationRadius = ai;
+            c.roughnessGap = context.roughnessRatio * ai;
+            const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[pairK[b]]);
+            p.force[i] += f.total;
+            p.torque[i] += leverCross(Vec<Dim>(-ai * c.normal), f.tangential);
+        }
+    }
+
     template <bool Active>
     void addWallForces(ForceContext<Dim>& context) const
     {
@@ -210,42 +254,67 @@ private:
         int used = 0;
         Index previousParticle = NeighbourList<Dim>::invalidIndex;
         const char* frozen = context.frozen;
-        for (std::size_t s = 0; s < pairs; ++s) {
-            const std::size_t k = Active ? slot[s] : s;
-            const Index i = list.wallParticle[k];
-            if (frozen && frozen[i]) continue;
-            if (i != previousParticle) {
-                used = 0;
-                previousParticle = i;
+        // As the pairs: in batches, gathered in order (the closest points
+        // and the shared vertices), evaluated, then added in order
+        Index pairI[batchSlots];
+        std::size_t pairK[batchSlots];
+        Vec<Dim> separation[batchSlots];
+        double distance2Of[batchSlots];
+        for (std::size_t s = 0; s < pairs;) {
+            std::size_t m = 0;
+            for (; s < pairs && m < batchSlots; ++s) {
+                const std::size_t k = Active ? slot[s] : s;
+                const Index i = list.wallParticle[k];
+                if (frozen && frozen[i]) continue;
+                if (i != previousParticle) {
+                    used = 0;
+                    previousParticle = i;
+                }
+                Vec<Dim> xi = p.position[i];
+                if (periodic) context.box.wrap(xi);
+                const double ai = p.radius[i];
+                const double reach = lubricated ? p.apparentRadius[i] : ai;
+                const Vec<Dim> q = closestPoint(context.walls[list.wallIndex[k]], xi);
+                const Vec<Dim> d = xi - q;
+                const double distance2 = d.squaredNorm();
+                bool duplicate = false;
+                for (int u = 0; u < used; ++u)
+                    duplicate = duplicate || (usedPoint[u] - q).squaredNorm() < 1e-18 * ai * ai;
+                if (distance2 >= reach * reach || distance2 == 0.0 || duplicate) {
+                    list.wallHistory[k] = TangentialHistoryTraits<Dim>::zero();
+                    continue;
+                }
+                if (used < remembered) usedPoint[used++] = q;
+                pairI[m] = i;
+                pairK[m] = k;
+                separation[m] = d;
+                distance2Of[m++] = distance2;
             }
-            Vec<Dim> xi = p.position[i];
-            if (periodic) context.box.wrap(xi);
-            const double ai = p.radius[i];
-            const double reach = lubricated ? p.apparentRadius[i] : ai;
-            const Vec<Dim> q = closestPoint(context.walls[list.wallIndex[k]], xi);
-            const Vec<Dim> d = xi - q;
-            const double distance2 = d.squaredNorm();
-            bool duplicate = false;
-            for (int u = 0; u < used; ++u)
-                duplicate = duplicate || (usedPoint[u] - q).squaredNorm() < 1e-18 * ai * ai;
-            if (distance2 >= reach * reach || distance2 == 0.0 || duplicate) {
-                list.wallHistory[k] = TangentialHistoryTraits<Dim>::zero();
-                continue;
+            // As the pairs: vector lanes in 2D, the scalar law in 3D
+            if constexpr (Dim == 2) {
+                PlanarWallPairs batch; // on the stack, filled up to m
+                for (std::size_t b = 0; b < m; ++b) {
+                    const Index i = pairI[b];
+                    batch.dx[b] = separation[b].x();
+                    batch.dy[b] = separation[b].y();
+                    batch.distance2[b] = distance2Of[b];
+                    batch.a[b] = p.radius[i];
+                    batch.vx[b] = p.velocity[i].x();
+                    batch.vy[b] = p.velocity[i].y();
+                    batch.omega[b] = p.angularVelocity[i];
+                    batch.inverseMass[b] = p.inverseMass[i];
+                    if constexpr (keepsHistory) batch.history[b] = list.wallHistory[pairK[b]];
+                }
+                evaluatePlanarWallPairs(law_, context.dt, context.roughnessRatio, batch, m);
+                for (std::size_t b = 0; b < m; ++b) {
+                    const Index i = pairI[b];
+                    p.force[i] += Vec<Dim>(batch.fx[b], batch.fy[b]);
+                    p.torque[i] += batch.torque[b];
+                    if constexpr (keepsHistory) list.wallHistory[pairK[b]] = batch.history[b];
+                }
+            } else {
+                evaluateWalls(context, m, pairI, pairK, separation, distance2Of);
             }
-            if (used < remembered) usedPoint[used++] = q;
-            const double distance = std::sqrt(distance2);
-            ContactState<Dim> c;
-            c.normal = d / distance;
-            c.gap = distance - ai;
-            c.relativeVelocity = p.velocity[i] - spinCross(p.angularVelocity[i], ai * c.normal);
-            // Read by the normal part only, in contact: no division otherwise
-            c.effectiveMass = c.gap < 0.0 ? 1.0 / p.inverseMass[i] : 0.0;
-            c.effectiveRadius = ai;
-            if constexpr (lubricated) c.lubricationRadius = ai;
-            c.roughnessGap = context.roughnessRatio * ai;
-            const ContactForce<Dim> f = law_(c, context.dt, list.wallHistory[k]);
-            p.force[i] += f.total;
-            p.torque[i] += leverCross(Vec<Dim>(-ai * c.normal), f.tangential);
         }
     }
 };
