@@ -39,6 +39,40 @@ ContactSettings settings()
     return s;
 }
 
+// The main job's composition: linear, Coulomb friction, lubrication
+struct MainComposition
+{
+    ContactSettings settings = lubricatedSettings();
+    std::unique_ptr<ForceKernel<2>> kernel = makeForceKernel<2>(settings, viscosity);
+    ContactLaw<LinearNormal, CoulombSpring, ApparentRadiusLubrication> law{
+        makeLinearNormal(settings), CoulombSpring{settings.frictionCoefficient},
+        makeLubrication(settings, viscosity)};
+
+    static ContactSettings lubricatedSettings()
+    {
+        ContactSettings s = ::settings();
+        s.lubrication = true;
+        s.tangentialModel = TangentialModel::coulombSpring;
+        return s;
+    }
+};
+
+// A grain of the given radius, velocity and spin appended to p
+void addGrain(Particles<2>& p, const Vec2& x, const Vec2& v, double radius, double omega)
+{
+    const double mass = density * 4.0 / 3.0 * 3.14159 * radius * radius * radius;
+    p.id.push_back(p.id.size());
+    p.radius.push_back(radius);
+    p.apparentRadius.push_back(1.05 * radius);
+    p.inverseMass.push_back(1.0 / mass);
+    p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
+    p.position.push_back(x);
+    p.velocity.push_back(v);
+    p.force.push_back(Vec2::Zero());
+    p.angularVelocity.push_back(omega);
+    p.torque.push_back(0.0);
+}
+
 // One random pair of grains near contact: separation, radii, velocities
 struct Pair
 {
@@ -139,8 +173,9 @@ void expectBitwiseTheScalarLaw(const Law& law, double mix, const char* name)
                 << "pair " << first + b << ": " << batch.fx[b] << " against " << r.fx;
             EXPECT_TRUE(sameBits(batch.fy[b], r.fy)) << "pair " << first + b;
             EXPECT_TRUE(sameBits(batch.twist[b], r.twist)) << "pair " << first + b;
-            if (decltype(Law::tangential)::keepsHistory)
+            if (decltype(Law::tangential)::keepsHistory) {
                 EXPECT_TRUE(sameBits(batch.history[b], r.history)) << "pair " << first + b;
+            }
             contacts += r.contact;
             apart += !r.contact;
             films += r.film;
@@ -217,28 +252,17 @@ TEST(PlanarPairs, forceLoopRowsLongerThanABatchSumAsEveryPair)
     // its row of the list spans three batches. The forces, torques and
     // stretches of the loop against the scalar law summed over every
     // pair, within 1e-12 of the largest (the order of summation differs).
-    ContactSettings s = settings();
-    s.lubrication = true;
-    s.tangentialModel = TangentialModel::coulombSpring;
-    const auto kernel = makeForceKernel<2>(s, viscosity);
-    const auto law = ContactLaw<LinearNormal, CoulombSpring, ApparentRadiusLubrication>{
-        makeLinearNormal(s), CoulombSpring{s.frictionCoefficient}, makeLubrication(s, viscosity)};
+    const MainComposition main;
+    const ContactSettings& s = main.settings;
+    const auto& kernel = main.kernel;
+    const auto& law = main.law;
 
     Particles<2> p;
     std::mt19937_64 random(3u);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const auto add = [&](const Vec2& x, double radius) {
-        const double mass = density * 4.0 / 3.0 * 3.14159 * radius * radius * radius;
-        p.id.push_back(p.id.size());
-        p.radius.push_back(radius);
-        p.apparentRadius.push_back(1.05 * radius);
-        p.inverseMass.push_back(1.0 / mass);
-        p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
-        p.position.push_back(x);
-        p.velocity.push_back(Vec2(0.3 * u(random), 0.3 * u(random)));
-        p.force.push_back(Vec2::Zero());
-        p.angularVelocity.push_back(100.0 * u(random));
-        p.torque.push_back(0.0);
+        const double vx = 0.3 * u(random), vy = 0.3 * u(random), omega = 100.0 * u(random);
+        addGrain(p, x, Vec2(vx, vy), radius, omega);
     };
     const double big = 12.0 * a;
     add(Vec2::Zero(), big);
@@ -325,18 +349,11 @@ struct WallScene
         std::uniform_real_distribution<double> u(-1.0, 1.0);
         for (std::size_t k = 0; k < count; ++k) {
             const double radius = a * (1.0 + 0.2 * u(random));
-            const double mass = density * 4.0 / 3.0 * 3.14159 * radius * radius * radius;
-            p.id.push_back(k);
-            p.radius.push_back(radius);
-            p.apparentRadius.push_back(1.05 * radius);
-            p.inverseMass.push_back(1.0 / mass);
-            p.inverseInertia.push_back(1.0 / (0.4 * mass * radius * radius));
-            p.position.push_back(Vec2(spacing * a * k, radius * (1.0 + 0.06 * u(random))));
+            const Vec2 x(spacing * a * k, radius * (1.0 + 0.06 * u(random)));
             const double speed = k % 10 == 0 ? 30.0 : 0.03;
-            p.velocity.push_back(Vec2(speed * u(random), speed * u(random)));
-            p.force.push_back(Vec2::Zero());
-            p.angularVelocity.push_back(100.0 * u(random));
-            p.torque.push_back(0.0);
+            const double vx = speed * u(random), vy = speed * u(random);
+            const double omega = 100.0 * u(random);
+            addGrain(p, x, Vec2(vx, vy), radius, omega);
         }
         box.lower = Vec2(-10.0 * a, -10.0 * a);
         box.upper = Vec2(spacing * a * count + 10.0 * a, 10.0 * a);
@@ -353,12 +370,10 @@ TEST(PlanarPairs, wallPairsAreBitwiseTheScalarLaw)
     // The 2D force loop's wall pairs against the scalar law on the contact
     // state as the 3D loop builds it; one wall pair per grain, so each
     // force is one term and must agree to the bit
-    ContactSettings s = settings();
-    s.lubrication = true;
-    s.tangentialModel = TangentialModel::coulombSpring;
-    const auto kernel = makeForceKernel<2>(s, viscosity);
-    const auto law = ContactLaw<LinearNormal, CoulombSpring, ApparentRadiusLubrication>{
-        makeLinearNormal(s), CoulombSpring{s.frictionCoefficient}, makeLubrication(s, viscosity)};
+    const MainComposition main;
+    const ContactSettings& s = main.settings;
+    const auto& kernel = main.kernel;
+    const auto& law = main.law;
     WallScene scene(3 * PlanarWallPairs::capacity + 5, 3.0);
     ASSERT_EQ(scene.list.wallParticle.size(), scene.p.size());
     const std::vector<double> startHistory = scene.list.wallHistory;
