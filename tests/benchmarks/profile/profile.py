@@ -49,7 +49,8 @@ rows = [
     # and into advance under names that change with the build
     ("integration: kick-drift, drag relaxation", summed(r"System<\d>::kickDrift(Pass<\w+>)?$"), 3),
     ("contacts: particle-particle and wall forces",
-     summed(r"ForceKernel<.*>::add(Pair|Wall|Contact)Forces(<\w+>)?$|closestPoint(Bounded)?<\d>$"), 3),
+     summed(r"ForceKernel<.*>::add(Pair|Wall|Contact)Forces(<\w+>)?$|closestPoint(Bounded)?<\d>$"
+            r"|evaluatePlanar(Wall)?Pairs<.*>$"), 3),
     ("neighbour search: binning, lists, re-sort, active subsets",
      share(r"System<\d>::rebuild$") + summed(r"NeighbourList<\d>::selectActive$"), 3),
     ("drag and fluid interpolation to the grains", share(r"demCloudImpl<\d>::setFluidForces$"), 2),
